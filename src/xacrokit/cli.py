@@ -1,0 +1,173 @@
+"""The command line: `xacro` (drop-in for ros/xacro 2.1.1) and `xacrokit` (the same, plus subcommands)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import traceback
+from typing import Callable, Sequence, TextIO
+
+REMAP = ":="
+EXIT_OK, EXIT_FINDINGS, EXIT_ERROR = 0, 1, 2
+
+
+class UsageError(Exception):
+    pass
+
+
+def split_mappings(argv: Sequence[str]) -> tuple[dict[str, str], list[str]]:
+    """Pull `name:=value` arguments out of argv, as roslaunch does (`_private:=x` is ignored)."""
+    mappings: dict[str, str] = {}
+    rest: list[str] = []
+    for arg in argv:
+        if REMAP not in arg:
+            rest.append(arg)
+            continue
+        parts = [p.strip() for p in arg.split(REMAP)]
+        if len(parts) != 2:
+            raise UsageError(f"Invalid remapping argument '{arg}'")
+        src, dst = parts
+        if src and dst and not (len(src) > 1 and src[0] == "_" and src[1] != "_"):
+            mappings[src] = dst
+    return mappings, rest
+
+
+def package_option(text: str) -> tuple[str, str]:
+    name, sep, folder = text.partition("=")
+    if not sep or not name or not folder:
+        raise argparse.ArgumentTypeError(f"expected NAME=DIR, got '{text}'")
+    return name, folder
+
+
+def expand_parser(prog: str) -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog=prog, usage=f"{prog} [options] <input> [name:=value ...]",
+                                     description="Expand a xacro file into XML (URDF, SRDF, SDF ...).")
+    parser.add_argument("input", nargs="?", help="the xacro file to expand")
+    parser.add_argument("-o", dest="output", metavar="FILE",
+                        help="write output to FILE instead of stdout")
+    parser.add_argument("--deps", action="store_true", dest="just_deps",
+                        help="print file dependencies")
+    parser.add_argument("--inorder", "-i", action="store_true", dest="in_order",
+                        help="processing in read order (default, can be omitted)")
+    parser.add_argument("--root-dir", dest="root_dir", metavar="DIR", default=None,
+                        help="set the root directory to resolve relative paths to")
+    parser.add_argument("-q", action="store_const", dest="verbosity", const=0,
+                        help="quiet operation, suppressing warnings")
+    parser.add_argument("-v", action="count", dest="verbose", default=0, help="increase verbosity")
+    parser.add_argument("--verbosity", metavar="level", dest="verbosity", type=int,
+                        help="set verbosity level (0 quiet, 1 default, 2 stack traces, "
+                             "3 log top-level properties, 4 log all properties)")
+    parser.add_argument("--package", action="append", type=package_option, default=[],
+                        metavar="NAME=DIR", help="where $(find NAME) points (repeatable)")
+    return parser
+
+
+def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO) -> int:
+    try:
+        mappings, rest = split_mappings(argv)
+    except UsageError as exc:
+        stderr.write(f"{prog}: error: {exc}\n")
+        return EXIT_ERROR
+    parser = expand_parser(prog)
+    try:
+        options = parser.parse_args(rest)
+    except SystemExit as exc:
+        return EXIT_ERROR if exc.code else EXIT_OK
+    if options.input is None:
+        parser.print_usage(stderr)
+        stderr.write(f"{prog}: error: expected exactly one input file as argument\n")
+        return EXIT_ERROR
+    verbosity = options.verbosity if options.verbosity is not None else 1 + options.verbose
+    if options.in_order:
+        stderr.write("xacro: in-order processing became default in ROS Melodic. You can drop the option.\n")
+    reporter = diagnostic_printer(stderr)
+    from .api import expand_file
+    from .errors import XacroError
+    try:
+        result = expand_file(options.input, mappings, packages=dict(options.package),
+                             root_dir=options.root_dir, on_warning=reporter, verbosity=verbosity)
+        text = " ".join(result.deps) if options.just_deps else result.text
+    except XacroError as err:
+        stderr.write(err.render() + "\n")
+        return EXIT_ERROR
+    except Exception:   # a bug in xacrokit, not the user's input
+        report_internal_error(stderr, verbosity)
+        return EXIT_ERROR
+    try:
+        write_output(text, options.output, stdout)
+    except OSError as exc:
+        stderr.write(f"error: Failed to open output: {exc}\n")
+        return EXIT_ERROR
+    return EXIT_OK
+
+
+def diagnostic_printer(stderr: TextIO) -> Callable[[object], None]:
+    def report(diagnostic: object) -> None:
+        severity = getattr(diagnostic, "severity")
+        if severity in ("message", "trace"):
+            stderr.write(f"{getattr(diagnostic, 'message')}\n")
+        else:
+            stderr.write(getattr(diagnostic, "render")() + "\n")
+    return report
+
+
+def report_internal_error(stderr: TextIO, verbosity: int) -> None:
+    exc = sys.exc_info()[1]
+    stderr.write(f"error: internal error in xacrokit: {type(exc).__name__}: {exc}\n"
+                 "  this is a bug in xacrokit, not in your file; please report it with the input "
+                 "that triggers it\n")
+    if verbosity >= 3:
+        traceback.print_exc(file=stderr)
+    else:
+        stderr.write("  (run with -vv to see the traceback)\n")
+
+
+def write_output(text: str, path: str | None, stdout: TextIO) -> None:
+    """Write to stdout, or atomically to `path` (a temporary file renamed only when complete)."""
+    if path is None:
+        stdout.write(text)
+        stdout.flush()
+        return
+    folder = os.path.dirname(path)
+    if folder:
+        os.makedirs(folder, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=folder or ".", prefix=".xacrokit-", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as out:
+            out.write(text)
+        if os.path.exists(path):
+            os.chmod(temporary, os.stat(path).st_mode & 0o7777)
+        else:
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(temporary, 0o666 & ~umask)
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+        raise
+
+
+SUBCOMMANDS: dict[str, Callable[[Sequence[str], TextIO, TextIO], int]] = {}
+
+
+def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None,
+         stderr: TextIO | None = None) -> int:
+    """`xacrokit [SUBCOMMAND] ...`: without a subcommand it expands like `xacro`."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    stdout = stdout or sys.stdout
+    stderr = stderr or sys.stderr
+    if argv and argv[0] == "expand":
+        argv = argv[1:]
+    elif argv and argv[0] in SUBCOMMANDS:
+        return SUBCOMMANDS[argv[0]](argv[1:], stdout, stderr)
+    return run_expand(argv, "xacrokit", stdout, stderr)
+
+
+def xacro_main(argv: Sequence[str] | None = None, stdout: TextIO | None = None,
+               stderr: TextIO | None = None) -> int:
+    """`xacro ...`: the drop-in command, printing only what the reference prints."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    return run_expand(argv, "xacro", stdout or sys.stdout, stderr or sys.stderr)

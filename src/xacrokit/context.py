@@ -1,0 +1,241 @@
+"""The processing context: options, args, the file and macro stacks, and every service a stage needs.
+
+All state of one run lives here and is passed down explicitly; nothing is kept at module level.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping
+
+import yaml
+
+from . import yamlio
+from .dom import Document, Marker
+from .errors import Diagnostic, XacroError, fail
+from .expressions import ExpressionError, Limits, Policy, compile_expression
+from .interpolate import eval_text
+from .loader import parse_file
+from .namespace import Namespace, build_globals, exposed_callables
+from .packages import InvalidPackageName, PackageNotFound, PackageResolver
+from .source import Frame, Pos
+from .symbols import Scope
+from .yamlio import YamlDict, YamlList
+
+Reporter = Callable[[Diagnostic], None]
+
+
+@dataclass
+class Options:
+    """How to process: the reference's options plus ours."""
+
+    verbosity: int = 1
+    root_dir: str | None = None
+    trusted: bool = True
+    max_macro_depth: int = 10_000
+    max_include_depth: int = 200
+    max_elements: int = 5_000_000
+    max_output_bytes: int = 1 << 30
+    max_string_length: int = 10_000_000
+    max_collection: int = 10_000_000
+    max_int_bits: int = 1 << 16
+    environ: Mapping[str, str] | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+class Context:
+    """One run of the processor over one input document."""
+
+    def __init__(self, options: Options, mappings: Mapping[str, Any] | None,
+                 resolver: PackageResolver, reporter: Reporter | None = None) -> None:
+        self.options = options
+        self.verbosity = options.verbosity
+        self.tracing = options.verbosity > 2
+        self.root_dir = options.root_dir or os.curdir
+        self.environ = os.environ if options.environ is None else options.environ
+        # Mappings are copied (xacro:arg defaults are added to ours, never to the caller's).
+        self.args: dict[str, str] = {str(k): _arg_text(v) for k, v in (mappings or {}).items()}
+        self.resolver = resolver
+        self.reporter = reporter or (lambda diagnostic: None)
+        self.filestack: list[str | None] = []
+        self.frame: Frame | None = None
+        self.here: Pos | None = None
+        self.deps: list[str] = []
+        self.env_read: dict[str, str | None] = {}
+        self.documents: dict[str, Document] = {}
+        self.marker = Marker()
+        self.marker_list: list | None = None   # the child list holding the marker, if placed
+        self.marker_generation = 0
+        self.elements = 0
+        self.max_collection = options.max_collection
+        self.globals = build_globals(self)
+        limits = Limits(options.max_int_bits, options.max_string_length, options.max_collection)
+        self.policy = Policy(limits, (Scope, Namespace, YamlDict, YamlList),
+                             exposed_callables(self.globals))
+        self._yaml_loader: type | None = None
+
+    # -- text evaluation (Host of symbols.Scope) --------------------------------------------
+
+    def eval_text(self, text: str, scope: Scope) -> Any:
+        return eval_text(text, scope, self)
+
+    def new_scope(self, parent: Scope | dict | None = None, namespace: bool = False) -> Scope:
+        return Scope(parent if parent is not None else self.globals, self, namespace)
+
+    # -- diagnostics --------------------------------------------------------------------------
+
+    def warn(self, message: str, pos: Pos | None = None, hint: str | None = None) -> None:
+        if self.verbosity > 0:
+            self.reporter(Diagnostic("warning", message, pos or self.here, self.frame, hint))
+
+    def user_message(self, severity: str, parts: tuple[Any, ...], location: bool) -> None:
+        if severity != "message" and self.verbosity == 0:
+            return
+        text = " ".join(str(p) for p in parts)
+        pos = self.here if location else None
+        stack = self.frame if location else None
+        self.reporter(Diagnostic(severity, text, pos, stack))
+
+    def print_location(self) -> None:
+        self.reporter(Diagnostic("note", "current location", self.here, self.frame))
+
+    def trace(self, scope: Scope, action: str, key: str, value: Any) -> None:
+        if self.verbosity > 3 or (self.verbosity > 2 and type(scope.parent) is not Scope):
+            where = self.filestack[-1] if self.filestack else None
+            self.reporter(Diagnostic("trace", f"{' ' * scope.depth}{action} {key}: {value} ({where})"))
+
+    # -- files ------------------------------------------------------------------------------
+
+    def current_file(self) -> str | None:
+        return self.filestack[-1] if self.filestack else None
+
+    def abs_filename(self, spec: str) -> str:
+        """A path relative to the file being processed (xacro.abs_filename; not made absolute)."""
+        if not os.path.isabs(spec):
+            parent = self.current_file()
+            base = os.path.dirname(parent) if parent else "."
+            return os.path.join(base, spec)
+        return spec
+
+    def open_path(self, filename: str) -> str:
+        """Where an include is read from: relative paths are taken from --root-dir."""
+        return os.path.join(self.root_dir, filename)
+
+    def load_document(self, filename: str) -> Document:
+        path = self.open_path(filename)
+        document = self.documents.get(path)
+        if document is None:
+            document = parse_file(path, filename, self.frame)
+            self.documents[path] = document
+        return document
+
+    def load_yaml(self, filename: str) -> Any:
+        path = self.abs_filename(str(filename))
+        try:
+            with open(path, encoding="utf-8") as handle:
+                text = handle.read()
+        except OSError as exc:
+            fail(f"cannot read YAML file '{path}': {exc.strerror}", self.here, stack=self.frame,
+                 hint="the path is taken relative to the file being processed")
+        self.filestack.append(path)
+        try:
+            return yamlio.load(text, self._yaml())
+        except yaml.YAMLError as exc:
+            mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+            from .source import SourceFile
+            where = Pos(SourceFile(path, text), mark.line + 1, mark.column + 1) if mark else None
+            problem = getattr(exc, "problem", None) or str(exc)
+            fail(f"malformed YAML: {problem}", where, stack=self.frame)
+        finally:
+            self.filestack.pop()
+            self.deps.append(path)
+
+    def _yaml(self) -> type:
+        if self._yaml_loader is None:
+            self._yaml_loader = yamlio.make_loader(self._evaluate_unit)
+        return self._yaml_loader
+
+    def _evaluate_unit(self, text: str) -> Any:
+        try:
+            compiled = compile_expression(text)
+        except ExpressionError:
+            fail(f"invalid expression: {text}")
+        return self.policy.evaluate(compiled, self.new_scope())
+
+    # -- substitution args (Host of substitution) --------------------------------------------
+
+    def arg_value(self, name: str) -> str:
+        try:
+            return self.args[name]
+        except KeyError:
+            declared = ", ".join(f"{k}:={v}" for k, v in sorted(self.args.items())) or "none"
+            fail(f"Undefined substitution argument {name}",
+                 hint=f"pass `{name}:=VALUE` on the command line, or declare "
+                      f"<xacro:arg name=\"{name}\" default=\"...\"/> (known args: {declared})")
+
+    def getenv(self, name: str) -> str | None:
+        value = self.environ.get(name)
+        self.env_read[name] = value
+        return value
+
+    def find_package(self, name: str) -> str:
+        try:
+            return self.resolver.find(name)
+        except PackageNotFound as exc:
+            fail(f"package '{name}' not found", hint="searched: " + "; ".join(exc.searched)
+                 + f". Pass --package {name}=DIR to say where it is.")
+        except InvalidPackageName as exc:
+            fail(str(exc))
+
+    def current_dirname(self) -> str:
+        here = self.here
+        path = here.file.path if here is not None and here.file is not None else self.current_file()
+        if not path:
+            fail("Cannot substitute $(dirname), no file/directory information available.")
+        return os.path.abspath(os.path.dirname(os.path.join(self.root_dir, path)))
+
+    def cwd(self) -> str:
+        return os.path.abspath(self.root_dir)
+
+    def eval_builtins(self) -> dict[str, Any]:
+        return {name: self.globals[name] for name in
+                ("list", "dict", "map", "len", "str", "float", "int", "bool", "min", "max", "round")}
+
+    # -- the comment-removal marker ------------------------------------------------------------
+
+    def move_marker(self) -> int:
+        """Take the marker out of the tree (it is about to be re-inserted after a xacro tag)."""
+        holder = self.marker_list
+        if holder is not None:
+            marker = self.marker
+            for index in range(len(holder) - 1, -1, -1):
+                if holder[index] is marker:
+                    del holder[index]
+                    break
+            self.marker_list = None
+        self.marker_generation += 1
+        return self.marker_generation
+
+    def place_marker(self, generation: int, children: list) -> None:
+        if generation == self.marker_generation and self.marker_list is None:
+            children.append(self.marker)
+            self.marker_list = children
+
+    def adopt(self, source: list, target: list) -> None:
+        """Move `source`'s nodes to the end of `target`, keeping track of the marker."""
+        target.extend(source)
+        if self.marker_list is source:
+            self.marker_list = target
+
+
+def _arg_text(value: Any) -> str:
+    if isinstance(value, str):
+        return value
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return str(value)
+
+
+def raise_located(err: XacroError, pos: Pos | None, frame: Frame | None) -> None:
+    raise err.located(pos, frame)

@@ -1,0 +1,127 @@
+"""A small XML tree with minidom's node granularity (separate text nodes), positions and provenance."""
+
+from __future__ import annotations
+
+from typing import Any, Union
+
+from .source import Pos
+
+ELEMENT = 1
+TEXT = 3
+CDATA = 4
+PI = 7
+COMMENT = 8
+DOCTYPE = 10
+MARKER = 99
+
+
+class Element:
+    """An element: qualified tag, attributes in document order, child nodes.
+
+    `pos` is where the source element starts; `frame` is the macro/include frame that
+    produced an output element (None for source elements and for top-level output).
+    """
+
+    __slots__ = ("tag", "attrs", "children", "pos", "frame")
+    kind = ELEMENT
+
+    def __init__(self, tag: str, attrs: dict[str, Any] | None = None,
+                 children: list[Node] | None = None, pos: Pos | None = None,
+                 frame: Any = None) -> None:
+        self.tag = tag
+        self.attrs = attrs if attrs is not None else {}
+        self.children = children if children is not None else []
+        self.pos = pos
+        self.frame = frame
+
+    def elements(self) -> list[Element]:
+        return [c for c in self.children if c.kind == ELEMENT]
+
+    def __repr__(self) -> str:
+        return f"<Element {self.tag} at {self.pos}>"
+
+
+class Text:
+    """Character data; `pos` is where the text ends in its source file (expat reports it there)."""
+
+    __slots__ = ("data", "pos")
+    kind = TEXT
+
+    def __init__(self, data: str, pos: Pos | None = None) -> None:
+        self.data = data
+        self.pos = pos
+
+    def __repr__(self) -> str:
+        return f"Text({self.data!r})"
+
+
+class Marker(Text):
+    """The reference's single shared '\\n\\n' text node that stops comment removal.
+
+    xacro 2.1.1 keeps one such node and moves it to after the xacro tag it processed last,
+    so only the newest marker is really in the tree: older ones are invisible.
+    """
+
+    __slots__ = ()
+    kind = MARKER
+
+    def __init__(self) -> None:
+        super().__init__("\n\n")
+
+
+class CData:
+    __slots__ = ("data", "pos")
+    kind = CDATA
+
+    def __init__(self, data: str, pos: Pos | None = None) -> None:
+        self.data = data
+        self.pos = pos
+
+
+class Comment:
+    __slots__ = ("data", "pos")
+    kind = COMMENT
+
+    def __init__(self, data: str, pos: Pos | None = None) -> None:
+        self.data = data
+        self.pos = pos
+
+    def __repr__(self) -> str:
+        return f"Comment({self.data!r})"
+
+
+class ProcessingInstruction:
+    __slots__ = ("target", "data", "pos")
+    kind = PI
+
+    def __init__(self, target: str, data: str, pos: Pos | None = None) -> None:
+        self.target = target
+        self.data = data
+        self.pos = pos
+
+
+class Doctype:
+    __slots__ = ("name", "public_id", "system_id", "internal_subset", "pos")
+    kind = DOCTYPE
+
+    def __init__(self, name: str, public_id: str | None, system_id: str | None,
+                 pos: Pos | None = None) -> None:
+        self.name = name
+        self.public_id = public_id
+        self.system_id = system_id
+        self.internal_subset: str | None = None
+        self.pos = pos
+
+
+Node = Union[Element, Text, CData, Comment, ProcessingInstruction, Doctype]
+
+
+class Document:
+    """A parsed or expanded document: top-level nodes in order, one of which is the root element."""
+
+    __slots__ = ("children", "root", "source")
+
+    def __init__(self, children: list[Node], root: Element, source: Any = None) -> None:
+        self.children = children
+        self.root = root
+        self.source = source

@@ -1,0 +1,666 @@
+"""The expander: walks a document and produces the expanded tree, one small handler per xacro tag.
+
+It follows xacro 2.1.1's evaluation order exactly, but builds new child lists instead of editing
+minidom lists in place, so no sibling list is ever re-scanned (the reference's quadratic cost).
+"""
+
+from __future__ import annotations
+
+import ast
+import difflib
+import glob
+import os
+import re
+from typing import Any, Callable
+
+from .context import Context
+from .dom import COMMENT, ELEMENT, MARKER, TEXT, Comment, Document, Element, Text
+from .errors import XacroError, fail
+from .macros import Macro
+from .source import Frame, Pos
+from .symbols import Scope, boolean, literal
+
+XACRO = "xacro:"
+_GLOB = re.compile(r"[*[?]+")
+
+
+class Expander:
+    def __init__(self, ctx: Context) -> None:
+        self.ctx = ctx
+
+    # -- entry point ------------------------------------------------------------------------
+
+    def expand_document(self, document: Document) -> Document:
+        ctx = self.ctx
+        macros = Scope({}, ctx)
+        symbols = ctx.new_scope()
+        root = document.root
+        target = root.attrs.get("xacro:targetNamespace")
+        if target:
+            attrs = dict(root.attrs)
+            del attrs["xacro:targetNamespace"]
+            attrs["xmlns"] = target
+            root = Element(root.tag, attrs, root.children, root.pos)
+        expanded = self.eval_element(root, macros, symbols)
+        children = [expanded if node is document.root else node for node in document.children]
+        return Document(children, expanded, document.source)
+
+    # -- the generic walk -------------------------------------------------------------------
+
+    def eval_element(self, node: Element, macros: Scope, symbols: Scope) -> Element:
+        """A new element: attributes evaluated (xacro:* dropped), children expanded (xacro's eval_all)."""
+        ctx = self.ctx
+        ctx.elements += 1
+        if ctx.elements > ctx.options.max_elements:
+            fail(f"the document expands to more than {ctx.options.max_elements} elements",
+                 node.pos, stack=ctx.frame, hint="raise the limit with --max-elements N")
+        attrs: dict[str, str] = {}
+        ctx.here = node.pos
+        for name, value in node.attrs.items():
+            if name.startswith(XACRO):
+                continue
+            if "$" in value:
+                try:
+                    value = str(ctx.eval_text(value, symbols))
+                except XacroError as err:
+                    raise self._locate(err, node, name)
+            attrs[name] = value
+        attrs.pop("xmlns:xacro", None)
+        element = Element(node.tag, attrs, [], node.pos, ctx.frame)
+        self.expand_children(node.children, element, macros, symbols)
+        return element
+
+    def expand_children(self, nodes: list, container: Element, macros: Scope, symbols: Scope) -> None:
+        ctx = self.ctx
+        out = container.children
+        eval_comments = False
+        last = len(nodes) - 1
+        handlers = HANDLERS
+        for index, node in enumerate(nodes):
+            kind = node.kind
+            if kind == ELEMENT:
+                eval_comments = False
+                tag = node.tag
+                if tag.startswith(XACRO):
+                    handler = handlers.get(tag, Expander.call_macro)
+                    handler(self, node, container, macros, symbols, index < last)
+                else:
+                    out.append(self.eval_element(node, macros, symbols))
+            elif kind == TEXT:
+                data = node.data
+                if "$" in data:
+                    ctx.here = node.pos
+                    try:
+                        data = str(ctx.eval_text(data, symbols))
+                    except XacroError as err:
+                        raise self._locate_text(err, node)
+                    node = Text(data, node.pos)
+                out.append(node)
+                if eval_comments and data.strip():
+                    eval_comments = False
+            elif kind == COMMENT:
+                data = node.data
+                if "xacro:eval-comments" in data:
+                    eval_comments = "xacro:eval-comments:off" not in data
+                elif eval_comments and "$" in data:
+                    ctx.here = node.pos
+                    try:
+                        out.append(Comment(str(ctx.eval_text(data, symbols)), node.pos))
+                    except XacroError as err:
+                        raise self._locate_text(err, node)
+                else:
+                    out.append(node)
+            elif kind == MARKER:
+                # The marker inside a block that is evaluated again: a copy is plain text.
+                out.append(Text(node.data))
+            else:
+                out.append(node)
+
+    # -- comment removal before xacro tags ---------------------------------------------------
+
+    def remove_previous_comments(self, out: list, has_next: bool) -> int | None:
+        """Drop the comments directly before a xacro tag, as the reference does.
+
+        Returns the marker generation to place after the tag's output (None: no marker).
+        """
+        index = len(out) - 1
+        while index >= 0:
+            node = out[index]
+            if node.kind == TEXT and node.data.isspace() and node.data.count("\n") <= 1:
+                index -= 1
+            if index >= 0 and out[index].kind == COMMENT:
+                del out[index]
+                index -= 1
+            else:
+                return self.ctx.move_marker() if has_next else None
+        return None
+
+    def finish(self, generation: int | None, out: list) -> None:
+        if generation is not None:
+            self.ctx.place_marker(generation, out)
+
+    # -- handlers ---------------------------------------------------------------------------
+
+    def property(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+                 has_next: bool) -> None:
+        ctx = self.ctx
+        marker = self.remove_previous_comments(container.children, has_next)
+        ctx.here = node.pos
+        name, value, default, remove, scope, lazy = self.attributes(
+            node, ["name"], ["value", "default", "remove", "scope", "lazy_eval"])
+        try:
+            self._property(node, symbols, name, value, default, remove, scope, lazy)
+        except XacroError as err:
+            raise self._locate(err, node, "name")
+        self.finish(marker, container.children)
+
+    def _property(self, node: Element, table: Scope, name: Any, value: str | None,
+                  default: str | None, remove: str | None, scope: str | None,
+                  lazy: str | None) -> None:
+        ctx = self.ctx
+        name = ctx.eval_text(name, table)
+        if not is_valid_name(name):
+            fail(f"Property names must be valid python identifiers: {name}",
+                 hint="use letters, digits and underscores, not starting with a digit or a keyword")
+        if name.startswith("__"):
+            fail(f"Property names must not start with double underscore:{name}")
+        removing = boolean(ctx.eval_text(remove or "false", table), remove)
+        if (value is not None) + (default is not None) + bool(removing) > 1:
+            fail(f"Property attributes default, value, and remove are mutually exclusive: {name}")
+        if removing and name in table:
+            table.remove(name)
+            return
+        if default is not None:
+            if scope is not None:
+                ctx.warn(f"{name}: default property value can only be defined on local scope", node.pos)
+            if name in table:
+                return
+            value = default
+        stored: Any = value
+        if value is None:
+            name = "**" + name
+            stored = node   # a block property: its children, expanded where it is inserted
+        lazy_eval = boolean(ctx.eval_text(lazy or "true", table), lazy)
+        target = table
+        if scope == "global":
+            target = table.top()
+            lazy_eval = False
+        elif scope == "parent":
+            parent = table.parent
+            if type(parent) is not Scope:
+                ctx.warn(f"{name}: no parent scope at global scope", node.pos)
+                return
+            target = parent
+            lazy_eval = False
+            if not table.namespace:
+                # in a macro: skip include namespaces to reach the caller's scope
+                while target.namespace and type(target.parent) is Scope:
+                    target = target.parent
+        if not lazy_eval and isinstance(stored, str):
+            stored = ctx.eval_text(stored, table)
+        target.define(name, stored, lazy=lazy_eval, where=node.pos)
+
+    def macro(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+              has_next: bool) -> None:
+        ctx = self.ctx
+        marker = self.remove_previous_comments(container.children, has_next)
+        ctx.here = node.pos
+        name, params = self.attributes(node, ["name"], ["params"])
+        if name == "call":
+            fail("Invalid use of macro name 'call'", node.pos, stack=ctx.frame)
+        if "." in name:
+            fail(f"macro names must not contain '.' (reserved for namespaces): {name}",
+                 node.pos, stack=ctx.frame)
+        if name.startswith(XACRO):
+            ctx.warn(f"macro names must not contain prefix 'xacro:': {name}", node.pos)
+            name = name[len(XACRO):]
+        macro = dict.get(macros, name)
+        if not isinstance(macro, Macro):
+            macro = Macro(name)
+        macro.define(node, params, ctx.current_file())
+        macros.set_raw(name, macro)
+        self.finish(marker, container.children)
+
+    def arg(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+            has_next: bool) -> None:
+        ctx = self.ctx
+        ctx.here = node.pos
+        name, default = self.attributes(node, ["name", "default"], [])
+        if name not in ctx.args:
+            try:
+                ctx.args[name] = str(ctx.eval_text(default, symbols))
+            except XacroError as err:
+                raise self._locate(err, node, "default")
+        marker = self.remove_previous_comments(container.children, has_next)
+        self.finish(marker, container.children)
+
+    def element(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+                has_next: bool) -> None:
+        ctx = self.ctx
+        ctx.here = node.pos
+        (raw,) = self.attributes(node, ["xacro:name"], [], check=False)
+        try:
+            name = ctx.eval_text(raw, symbols)
+        except XacroError as err:
+            raise self._locate(err, node, "xacro:name")
+        if not name:
+            fail("xacro:element: empty name", node.pos, stack=ctx.frame)
+        if not isinstance(name, str):
+            fail(f"xacro:element: the name must be text, not {type(name).__name__} ({name!r})",
+                 node.pos, stack=ctx.frame)
+        attrs = {k: v for k, v in node.attrs.items() if k != "xacro:name"}
+        renamed = Element(name, attrs, node.children, node.pos)
+        self.dispatch(renamed, container, macros, symbols, has_next)
+
+    def attribute(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+                  has_next: bool) -> None:
+        ctx = self.ctx
+        ctx.here = node.pos
+        raw_name, raw_value = self.attributes(node, ["name", "value"], [], check=False)
+        try:
+            name = ctx.eval_text(raw_name, symbols)
+        except XacroError as err:
+            raise self._locate(err, node, "name")
+        try:
+            value = ctx.eval_text(raw_value, symbols)
+        except XacroError as err:
+            raise self._locate(err, node, "value")
+        if not name:
+            fail("xacro:attribute: empty name", node.pos, stack=ctx.frame)
+        container.attrs[str(name)] = str(value)
+
+    def conditional(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+                    has_next: bool) -> None:
+        ctx = self.ctx
+        marker = self.remove_previous_comments(container.children, has_next)
+        ctx.here = node.pos
+        (condition,) = self.attributes(node, ["value"], [])
+        try:
+            keep = boolean(ctx.eval_text(condition, symbols), condition)
+        except XacroError as err:
+            raise self._locate(err, node, "value")
+        if node.tag == "xacro:unless":
+            keep = not keep
+        if keep:
+            scratch = self.eval_element(node, macros, symbols)
+            ctx.adopt(scratch.children, container.children)
+        self.finish(marker, container.children)
+
+    def insert_block(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+                     has_next: bool) -> None:
+        ctx = self.ctx
+        ctx.here = node.pos
+        (name,) = self.attributes(node, ["name"], [])
+        if ("**" + name) in symbols:
+            block, content_only = symbols["**" + name], True
+        elif ("*" + name) in symbols:
+            block, content_only = symbols["*" + name], False
+        else:
+            blocks = sorted(k.lstrip("*") for k in symbols.names() if k.startswith("*"))
+            fail(f'Undefined block "{name}"', node.pos, stack=ctx.frame,
+                 hint=_did_you_mean(name, blocks) or
+                 ("declare it as *NAME or **NAME in the macro's params" if not blocks else
+                  "blocks here: " + ", ".join(blocks)))
+        copy = self.eval_element(block, macros, symbols)
+        if content_only:
+            ctx.adopt(copy.children, container.children)
+        else:
+            container.children.append(copy)
+
+    def include(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+                has_next: bool) -> None:
+        ctx = self.ctx
+        ctx.here = node.pos
+        spec, namespace, optional = self.attributes(node, ["filename"], ["ns", "optional"])
+        ns_macros, ns_symbols = macros, symbols
+        if namespace:
+            try:
+                ns_name = str(ctx.eval_text(namespace, symbols))
+            except XacroError as err:
+                raise self._locate(err, node, "ns")
+            ns_macros = Scope({}, ctx, namespace=True)
+            macros.set_raw(ns_name, ns_macros)
+            ns_symbols = Scope(symbols, ctx, namespace=True)
+            symbols.define(ns_name, ns_symbols, lazy=True)
+        is_optional = boolean(optional, None)
+        if any(c.kind == ELEMENT for c in node.children):
+            ctx.warn("Child elements of a <xacro:include> tag are ignored", node.pos)
+        included: list[Element] = []
+        for filename in self.include_files(node, spec, symbols):
+            depth = ctx.frame.depth if ctx.frame is not None else 0
+            if depth >= ctx.options.max_include_depth:
+                fail(f"includes are nested more than {ctx.options.max_include_depth} deep",
+                     node.pos, stack=ctx.frame, hint="raise the limit with --max-include-depth N")
+            self._check_cycle(filename, node)
+            outer = ctx.frame
+            ctx.frame = Frame("include", filename, node.pos, None, outer)
+            ctx.filestack.append(filename)
+            try:
+                try:
+                    document = ctx.load_document(filename)
+                except OSError as exc:
+                    if is_optional:
+                        continue
+                    fail(f"{exc.strerror}: {filename}", node.pos, stack=outer,
+                         hint="the filename is taken relative to the including file")
+                root = self.eval_element(document.root, ns_macros, ns_symbols)
+            finally:
+                ctx.filestack.pop()
+                ctx.frame = outer
+            included.append(root)
+            self.import_namespaces(container, root.attrs, node)
+        marker = self.remove_previous_comments(container.children, has_next)
+        for root in included:
+            ctx.adopt(root.children, container.children)
+        self.finish(marker, container.children)
+
+    def include_files(self, node: Element, spec: str, symbols: Scope) -> list[str]:
+        ctx = self.ctx
+        try:
+            pattern = ctx.abs_filename(str(ctx.eval_text(spec, symbols)))
+        except XacroError as err:
+            raise self._locate(err, node, "filename")
+        if _GLOB.search(pattern):
+            names = sorted(glob.glob(pattern))
+            if not names:
+                ctx.warn(f'Include tag\'s filename spec "{pattern}" matched no files.', node.pos)
+        else:
+            names = [pattern]
+        ctx.deps.extend(names)
+        return names
+
+    def _check_cycle(self, filename: str, node: Element) -> None:
+        ctx = self.ctx
+        target = os.path.realpath(ctx.open_path(filename))
+        chain = [f for f in ctx.filestack if f is not None]
+        real = [os.path.realpath(ctx.open_path(f)) for f in chain]
+        if target in real:
+            cycle = chain[real.index(target):] + [filename]
+            fail(f"file includes itself: {' -> '.join(cycle)}", node.pos, stack=ctx.frame,
+                 hint="remove the include, or guard it so it is not included again")
+
+    def dynamic_call(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+                     has_next: bool) -> None:
+        ctx = self.ctx
+        ctx.here = node.pos
+        (raw,) = self.attributes(node, ["macro"], [], check=False)
+        if not raw:
+            fail("xacro:call is missing the 'macro' attribute", node.pos, stack=ctx.frame)
+        try:
+            name = str(ctx.eval_text(raw, symbols))
+        except XacroError as err:
+            raise self._locate(err, node, "macro")
+        attrs = {k: v for k, v in node.attrs.items() if k != "macro"}
+        renamed = Element(XACRO + name, attrs, node.children, node.pos)
+        if renamed.tag == "xacro:call":
+            self.dynamic_call(renamed, container, macros, symbols, has_next)
+        else:
+            self.call_macro(renamed, container, macros, symbols, has_next)
+
+    def call_macro(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+                   has_next: bool) -> None:
+        ctx = self.ctx
+        ctx.here = node.pos
+        name = node.tag[len(XACRO):]
+        found = resolve_macro(name, macros, symbols)
+        if found is None:
+            known = sorted(k for k, v in _visible_macros(macros))
+            fail(f"unknown macro name: {node.tag}", node.pos, stack=ctx.frame,
+                 hint=_did_you_mean(name, known))
+        scoped_macros, scoped_symbols, macro = found
+        frame = Frame("macro", name, node.pos, macro.pos, ctx.frame)
+        if frame.depth > ctx.options.max_macro_depth:
+            fail(f"macro calls are nested more than {ctx.options.max_macro_depth} deep (in macro '{name}')",
+                 node.pos, stack=ctx.frame, hint="a recursive macro probably never stops; "
+                 "raise the limit with --max-macro-depth N if it really needs to go deeper")
+        local_symbols = Scope(scoped_symbols, ctx)
+        local_macros = Scope(scoped_macros, ctx)
+        params = list(macro.params)
+        for attr, value in node.attrs.items():
+            if attr not in params:
+                fail(f'Invalid parameter "{attr}"', node.pos, stack=ctx.frame,
+                     hint=_param_hint(macro, attr))
+            params.remove(attr)
+            try:
+                local_symbols.define(attr, ctx.eval_text(value, symbols), lazy=False)
+            except XacroError as err:
+                raise self._locate(err, node, attr)
+        # The call element's children (the blocks) are expanded in the caller's scope first.
+        call = Element(node.tag, {}, [], node.pos, ctx.frame)
+        self.expand_children(node.children, call, macros, symbols)
+        blocks = [c for c in call.children if c.kind == ELEMENT]
+        used = 0
+        for param in list(params):
+            if param[0] == "*":
+                if used >= len(blocks):
+                    fail("Not enough blocks", node.pos, stack=frame,
+                         hint=f"macro '{name}' takes {sum(p[0] == '*' for p in macro.params)} "
+                              f"block(s): {macro.signature()}")
+                params.remove(param)
+                local_symbols.set_raw(param, blocks[used])
+                used += 1
+        if used < len(blocks):
+            fail(f'Unused block "{blocks[used].tag}"', blocks[used].pos or node.pos, stack=frame,
+                 hint=f"macro '{name}' takes {used} block(s): {macro.signature()}")
+        for param in list(params):
+            if param[0] == "*":
+                continue
+            forward, default = macro.defaults.get(param, (None, None))
+            if forward is not None or default is not None:
+                try:
+                    value = self.default_value(forward, default, symbols, name)
+                except XacroError as err:
+                    raise err.located(node.pos, frame)
+                local_symbols.define(param, value, lazy=False)
+                params.remove(param)
+        if params:
+            fail(f"Undefined parameters [{','.join(params)}]", node.pos, stack=frame,
+                 hint=f"macro '{name}' is declared with params=\"{macro.signature()}\"; pass "
+                      + " ".join(f'{p}="..."' for p in params))
+        outer = ctx.frame
+        ctx.frame = frame
+        try:
+            body = self.eval_element(macro.body, local_macros, local_symbols)
+        finally:
+            ctx.frame = outer
+        marker = self.remove_previous_comments(container.children, has_next)
+        self.import_namespaces(container, body.attrs, node)
+        ctx.adopt(body.children, container.children)
+        self.finish(marker, container.children)
+
+    def default_value(self, forward: str | None, default: str | None, symbols: Scope,
+                      macro: str) -> Any:
+        ctx = self.ctx
+        if forward is None:
+            return ctx.eval_text(default, symbols)
+        try:
+            return symbols[forward]
+        except KeyError:
+            if default is not None:
+                return ctx.eval_text(default, symbols)
+            fail(f"Undefined property to forward: {forward}",
+                 hint=f"macro '{macro}' forwards '{forward}' from the caller (^); define it there "
+                      f"or give a default with {forward}:=^|DEFAULT")
+
+    # -- helpers ----------------------------------------------------------------------------
+
+    def dispatch(self, node: Element, container: Element, macros: Scope, symbols: Scope,
+                 has_next: bool) -> None:
+        tag = node.tag
+        if tag.startswith(XACRO):
+            HANDLERS.get(tag, Expander.call_macro)(self, node, container, macros, symbols, has_next)
+        else:
+            container.children.append(self.eval_element(node, macros, symbols))
+
+    def attributes(self, node: Element, required: list[str], optional: list[str],
+                   check: bool = True) -> list[Any]:
+        """Required and optional attributes of a xacro tag; unknown ones draw a warning."""
+        attrs = node.attrs
+        values: list[Any] = []
+        for name in required:
+            if name not in attrs:
+                fail(f"{node.tag}: missing attribute '{name}'", node.pos, stack=self.ctx.frame,
+                     hint=f'write <{node.tag} {name}="..."/>')
+            values.append(attrs[name])
+        values.extend(attrs.get(name) for name in optional)
+        if check:
+            allowed = required + optional
+            extra = [a for a in attrs if a not in allowed and not a.startswith("xmlns:")]
+            if extra:
+                self.ctx.warn(f"{node.tag}: unknown attribute(s): {', '.join(extra)}", node.pos)
+        return values
+
+    def import_namespaces(self, container: Element, attrs: dict[str, str], node: Element) -> None:
+        """Lift xmlns declarations of an included root or macro body onto the parent element."""
+        for name, value in attrs.items():
+            if name.startswith("xmlns:"):
+                old = container.attrs.get(name)
+                if old is not None and old != value:
+                    self.ctx.warn(f"inconsistent namespace redefinitions for {name}:\n old: {old}\n "
+                                  f"new: {value} ({self.ctx.current_file()})", node.pos)
+                else:
+                    container.attrs[name] = value
+
+    def _locate(self, err: XacroError, node: Element, attribute: str | None) -> XacroError:
+        if err.pos is None:
+            err.pos = attribute_position(node, attribute, err.span)
+            if err.frame is None:
+                err.frame = self.ctx.frame
+        elif err.frame is None:
+            err.frame = self.ctx.frame
+        return err
+
+    def _locate_text(self, err: XacroError, node: Any) -> XacroError:
+        if err.pos is None:
+            err.pos = text_position(node, err.span)
+            if err.frame is None:
+                err.frame = self.ctx.frame
+        return err
+
+
+HANDLERS: dict[str, Callable[..., None]] = {
+    "xacro:insert_block": Expander.insert_block,
+    "xacro:include": Expander.include,
+    "xacro:property": Expander.property,
+    "xacro:macro": Expander.macro,
+    "xacro:arg": Expander.arg,
+    "xacro:element": Expander.element,
+    "xacro:attribute": Expander.attribute,
+    "xacro:if": Expander.conditional,
+    "xacro:unless": Expander.conditional,
+    "xacro:call": Expander.dynamic_call,
+}
+
+
+def resolve_macro(name: str, macros: Scope, symbols: Scope) -> tuple[Scope, Scope, Macro] | None:
+    """The macro for a call name, with the macro table and symbols its body sees (namespaces)."""
+    found = _lookup(macros, name)
+    if isinstance(found, Macro):
+        return macros, symbols, found
+    parts = name.split(".")
+    if len(parts) < 2:
+        return None
+    for ns in parts[:-1]:
+        macros = _lookup(macros, ns)
+        symbols = _lookup(symbols, ns)
+        if not isinstance(macros, Scope) or not isinstance(symbols, Scope):
+            return None
+    found = _lookup(macros, parts[-1])
+    return (macros, symbols, found) if isinstance(found, Macro) else None
+
+
+def _lookup(scope: Any, key: str) -> Any:
+    try:
+        return scope[key]
+    except (KeyError, TypeError):
+        return None
+
+
+def _visible_macros(macros: Scope) -> list[tuple[str, Any]]:
+    found: dict[str, Any] = {}
+    scope: Any = macros
+    while isinstance(scope, Scope):
+        for key, value in scope.own_items():
+            if isinstance(value, Macro):
+                found.setdefault(key, value)
+            elif isinstance(value, Scope):
+                for inner, item in value.own_items():
+                    if isinstance(item, Macro):
+                        found.setdefault(f"{key}.{inner}", item)
+        scope = scope.parent
+    return list(found.items())
+
+
+def is_valid_name(name: Any) -> bool:
+    """A property name must be a plain Python identifier (not a keyword; as ast sees it)."""
+    if not isinstance(name, str):
+        return False
+    try:
+        tree = ast.parse(name)
+    except SyntaxError:
+        return False
+    return (len(tree.body) == 1 and isinstance(tree.body[0], ast.Expr)
+            and isinstance(tree.body[0].value, ast.Name) and tree.body[0].value.id == name)
+
+
+def _did_you_mean(name: str, candidates: list[str]) -> str | None:
+    close = difflib.get_close_matches(name, candidates, n=1, cutoff=0.6)
+    return f"did you mean '{close[0]}'?" if close else None
+
+
+def _param_hint(macro: Macro, attr: str) -> str:
+    guess = _did_you_mean(attr, [p for p in macro.params if not p.startswith("*")])
+    declared = f"macro '{macro.name}' is declared with params=\"{macro.signature()}\""
+    return f"{guess} ({declared})" if guess else declared
+
+
+def attribute_position(node: Element, attribute: str | None, span: tuple[int, int | None] | None) -> Pos | None:
+    """Where an attribute's value (or a span inside it) is in the source, found from the element start."""
+    pos = node.pos
+    if pos is None or pos.file is None or attribute is None:
+        return pos
+    source = pos.file
+    start = source.offset(pos.line, pos.col)
+    found = re.compile(r"\s" + re.escape(attribute) + r"\s*=\s*([\"'])").search(source.text, start)
+    tag_end = source.text.find(">", start)
+    if not found or (tag_end >= 0 and found.start() > _tag_end(source.text, start)):
+        return pos
+    value_start = found.end()
+    offset, length = (span if span is not None else (0, None))
+    line, col = source.position(value_start + offset)
+    end = col + length - 1 if length else None
+    if span is None:
+        closing = source.text.find(found.group(1), value_start)
+        if closing > value_start:
+            end_line, end_col = source.position(closing - 1)
+            end = end_col if end_line == line else None
+    return Pos(source, line, col, end)
+
+
+def _tag_end(text: str, start: int) -> int:
+    """The offset of the '>' closing the start tag at `start` (quotes may contain '>')."""
+    quote = None
+    for index in range(start, len(text)):
+        char = text[index]
+        if quote:
+            if char == quote:
+                quote = None
+        elif char in "\"'":
+            quote = char
+        elif char == ">":
+            return index
+    return len(text)
+
+
+def text_position(node: Any, span: tuple[int, int | None] | None) -> Pos | None:
+    """Where a span of a text or comment node is; expat reports where the text ends."""
+    pos = node.pos
+    if pos is None or pos.file is None:
+        return pos
+    source = pos.file
+    data = getattr(node, "data", "")
+    end = source.offset(pos.line, pos.col)
+    raw_start = max(0, end - len(data))
+    offset, length = span if span is not None else (0, None)
+    line, col = source.position(min(raw_start + offset, len(source.text)))
+    return Pos(source, line, col, col + length - 1 if length else None)

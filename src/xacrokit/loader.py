@@ -1,0 +1,212 @@
+"""XML loading with expat, building the same node structure minidom builds (as xacro 2.1.1 sees it).
+
+expat is the parser behind minidom, so entity handling, attribute-value normalisation, CDATA
+sections, text-node boundaries and error wording match the reference by construction; it also
+reports the line and column of every element. External entities are never fetched.
+"""
+
+from __future__ import annotations
+
+from xml.parsers import expat
+
+from .dom import (CDATA, TEXT, CData, Comment, Doctype, Document, Element,
+                  ProcessingInstruction, Text)
+from .errors import fail
+from .source import Frame, Pos, SourceFile
+
+XACRO_NS_HINT = 'declare the xacro namespace on the root element: xmlns:xacro="http://www.ros.org/wiki/xacro"'
+
+
+def read_source(path: str, display: str | None = None) -> SourceFile:
+    """Read a file as the reference does (text mode, UTF-8), keeping the path as given."""
+    with open(path, "rb") as handle:
+        raw = handle.read()
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        source = SourceFile(display or path, raw.decode("utf-8", "replace"))
+        fail(f"file is not valid UTF-8 ({exc.reason} at byte {exc.start})", Pos(source, line, 1))
+    # Text mode in the reference turns \r\n and lone \r into \n before the parser sees them.
+    if "\r" in text:
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+    return SourceFile(display or path, text)
+
+
+def parse_source(source: SourceFile, stack: Frame | None = None) -> Document:
+    """Parse a source file into a Document; XML errors are reported at that file's line and column."""
+    builder = _Builder(source)
+    parser = builder.parser
+    try:
+        parser.Parse(source.text, True)
+    except expat.ExpatError as exc:
+        _fail_xml(source, exc, stack)
+    if builder.root is None:
+        fail("XML parsing error: no element found", Pos(source, 1, 1), stack=stack)
+    doctype = builder.doctype
+    if doctype is not None and builder.has_subset:
+        doctype.internal_subset = _internal_subset(source.text)
+    return Document(builder.top, builder.root, source)
+
+
+def parse_file(path: str, display: str | None = None, stack: Frame | None = None) -> Document:
+    return parse_source(read_source(path, display), stack)
+
+
+def _fail_xml(source: SourceFile, exc: expat.ExpatError, stack: Frame | None) -> None:
+    reason = expat.ErrorString(exc.code)
+    hint = None
+    if exc.code == expat.errors.codes[expat.errors.XML_ERROR_UNBOUND_PREFIX]:
+        hint = XACRO_NS_HINT
+    elif exc.code == expat.errors.codes[expat.errors.XML_ERROR_TAG_MISMATCH]:
+        hint = "every element must be closed by a tag with the same name, in the reverse order of opening"
+    fail(f"XML parsing error: {reason}", Pos(source, exc.lineno, exc.offset + 1),
+         stack=stack, hint=hint, cause=exc)
+
+
+def _qualified(name: str) -> str:
+    """expat reports 'uri local prefix' triplets; minidom rebuilds the qualified name from them."""
+    if " " not in name:
+        return name
+    parts = name.split(" ")
+    if len(parts) == 3:
+        return f"{parts[2]}:{parts[1]}"
+    return parts[1]
+
+
+class _Builder:
+    """Expat callbacks that mirror xml.dom.expatbuilder's namespace-aware builder."""
+
+    def __init__(self, source: SourceFile) -> None:
+        self.source = source
+        self.top: list = []          # document-level nodes
+        self.root: Element | None = None
+        self.doctype: Doctype | None = None
+        self.has_subset = False
+        parser = expat.ParserCreate(namespace_separator=" ")
+        parser.namespace_prefixes = True
+        parser.buffer_text = True
+        parser.ordered_attributes = True
+        parser.specified_attributes = True
+        self.parser = parser
+        self._install(parser)
+
+    def _install(self, parser: expat.XMLParserType) -> None:
+        source = self.source
+        stack: list[list] = [self.top]
+        pending_ns: list[tuple[str | None, str | None]] = []
+        cdata = [False, False]   # inside a CDATA section, and whether it already has a node
+
+        def start(name: str, attributes: list[str]) -> None:
+            attrs: dict[str, str] = {}
+            if pending_ns:
+                for prefix, uri in pending_ns:
+                    attrs["xmlns:" + prefix if prefix else "xmlns"] = uri or ""
+                pending_ns.clear()
+            if attributes:
+                for i in range(0, len(attributes), 2):
+                    attrs[_qualified(attributes[i])] = attributes[i + 1]
+            element = Element(_qualified(name), attrs, [],
+                              Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1))
+            stack[-1].append(element)
+            if self.root is None and len(stack) == 1:
+                self.root = element
+            stack.append(element.children)
+
+        def end(name: str) -> None:
+            stack.pop()
+
+        def namespace(prefix: str | None, uri: str | None) -> None:
+            pending_ns.append((prefix, uri))
+
+        def characters(data: str) -> None:
+            children = stack[-1]
+            if cdata[0]:
+                if cdata[1] and children[-1].kind == CDATA:
+                    children[-1].data += data
+                    return
+                children.append(CData(data, self._here()))
+                cdata[1] = True
+            elif children and children[-1].kind == TEXT:
+                last = children[-1]
+                last.data += data
+                last.pos = self._here()
+            else:
+                children.append(Text(data, self._here()))
+
+        def comment(data: str) -> None:
+            stack[-1].append(Comment(data, self._here()))
+
+        def instruction(target: str, data: str) -> None:
+            stack[-1].append(ProcessingInstruction(target, data, self._here()))
+
+        def start_cdata() -> None:
+            cdata[0], cdata[1] = True, False
+
+        def end_cdata() -> None:
+            cdata[0], cdata[1] = False, False
+
+        def start_doctype(name: str, system_id: str | None, public_id: str | None,
+                          has_internal_subset: int) -> None:
+            self.doctype = Doctype(name, public_id, system_id, self._here())
+            self.top.append(self.doctype)
+            if has_internal_subset:
+                # minidom records neither comments nor PIs of the internal subset.
+                self.has_subset = True
+                parser.CommentHandler = None
+                parser.ProcessingInstructionHandler = None
+
+        def end_doctype() -> None:
+            parser.CommentHandler = comment
+            parser.ProcessingInstructionHandler = instruction
+
+        def external_entity(context: str, base: str, system_id: str, public_id: str) -> int:
+            return 1   # never fetch external entities (as minidom: silently skipped)
+
+        parser.StartElementHandler = start
+        parser.EndElementHandler = end
+        parser.StartNamespaceDeclHandler = namespace
+        parser.CharacterDataHandler = characters
+        parser.CommentHandler = comment
+        parser.ProcessingInstructionHandler = instruction
+        parser.StartCdataSectionHandler = start_cdata
+        parser.EndCdataSectionHandler = end_cdata
+        parser.StartDoctypeDeclHandler = start_doctype
+        parser.EndDoctypeDeclHandler = end_doctype
+        parser.ExternalEntityRefHandler = external_entity
+
+    def _here(self) -> Pos:
+        return Pos(self.source, self.parser.CurrentLineNumber, self.parser.CurrentColumnNumber + 1)
+
+
+class _SubsetDone(Exception):
+    pass
+
+
+def _internal_subset(text: str) -> str | None:
+    """The raw text of the DOCTYPE's internal subset, as minidom's extractor records it."""
+    parser = expat.ParserCreate()
+    parser.buffer_text = True
+    parser.ordered_attributes = True
+    parser.specified_attributes = True
+    pieces: list[str] = []
+
+    def start_doctype(name: str, system_id: str | None, public_id: str | None, has_subset: int) -> None:
+        if not has_subset:
+            raise _SubsetDone()
+        parser.DefaultHandler = pieces.append
+
+    def end_doctype() -> None:
+        raise _SubsetDone()
+
+    def start(name: str, attrs: list[str]) -> None:
+        raise _SubsetDone()
+
+    parser.StartDoctypeDeclHandler = start_doctype
+    parser.EndDoctypeDeclHandler = end_doctype
+    parser.StartElementHandler = start
+    try:
+        parser.Parse(text[:16 * 1024], True)
+    except (_SubsetDone, expat.ExpatError):
+        pass
+    return "".join(pieces).replace("\r\n", "\n").replace("\r", "\n")

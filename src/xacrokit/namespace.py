@@ -1,0 +1,125 @@
+"""The names every `${}` expression sees: python.*, math.*, xacro.* and the reference's global aliases."""
+
+from __future__ import annotations
+
+import builtins
+import math
+import re
+from typing import Any, Callable, Protocol
+
+from .errors import fail
+from .expressions import SandboxError, trusted
+from .yamlio import YamlDict
+
+# Exposed directly for years by xacro, and also inside `python.`.
+DIRECT_BUILTINS = ("list", "dict", "map", "len", "str", "float", "int", "bool", "True", "False",
+                   "min", "max", "round")
+# Only in `python.` (plus sorted and range, which are also global but deprecated there).
+PYTHON_BUILTINS = DIRECT_BUILTINS + (
+    "abs", "all", "any", "complex", "divmod", "enumerate", "filter", "frozenset", "hash",
+    "isinstance", "issubclass", "ord", "repr", "reversed", "slice", "set", "sum", "tuple", "type",
+    "vars", "zip")
+DEPRECATED_MESSAGE = "Using {name}() directly is deprecated. Use {ns}.{name}() instead."
+
+
+class Namespace(dict):
+    """A fixed set of names read with dots (`math.pi`); a missing one is a NameError, as in xacro."""
+
+    def xacro_attribute(self, name: str) -> Any:
+        try:
+            return self[name]
+        except KeyError:
+            raise NameError(f"name '{name}' is not defined") from None
+
+    def __repr__(self) -> str:
+        return f"<namespace with {len(self)} names>"
+
+
+class Host(Protocol):
+    """What the xacro.* functions need from the processing context."""
+
+    args: dict[str, str]
+    max_collection: int
+
+    def warn(self, message: str) -> None: ...
+    def user_message(self, severity: str, parts: tuple[Any, ...], location: bool) -> None: ...
+    def print_location(self) -> None: ...
+    def load_yaml(self, filename: str) -> Any: ...
+    def abs_filename(self, spec: str) -> str: ...
+
+
+def tokenize(text: str, sep: str = ",; ", skip_empty: bool = True) -> list[str]:
+    """Split text at any of the separator characters (xacro.tokenize)."""
+    parts = re.split("[{}]".format(sep), text)
+    return [p for p in parts if p] if skip_empty else parts
+
+
+def build_globals(host: Host) -> dict[str, Any]:
+    """A fresh dict of global symbols bound to one processing context."""
+    symbols: dict[str, Any] = {}
+
+    def deprecated(func: Callable[..., Any], name: str, ns: str) -> Callable[..., Any]:
+        message = DEPRECATED_MESSAGE.format(name=name, ns=ns)
+
+        def wrapper(*args: Any, **kwargs: Any) -> Any:
+            host.warn(message)
+            return func(*args, **kwargs)
+        return trusted(wrapper)
+
+    def checked_range(*args: int) -> range:
+        span = range(*args)
+        if len(span) > host.max_collection:
+            raise SandboxError(f"range of {len(span)} items exceeds the limit of "
+                               f"{host.max_collection} (--max-collection)")
+        return span
+
+    python = Namespace({name: getattr(builtins, name) for name in PYTHON_BUILTINS})
+    python["range"] = trusted(checked_range)
+    python["sorted"] = sorted
+    symbols.update({name: getattr(builtins, name) for name in DIRECT_BUILTINS})
+    symbols["sorted"] = deprecated(sorted, "sorted", "python")
+    symbols["range"] = deprecated(checked_range, "range", "python")
+    symbols["python"] = python
+
+    math_names = {k: v for k, v in math.__dict__.items() if not k.startswith("_")}
+    symbols["math"] = Namespace(math_names)
+    symbols.update(math_names)
+
+    def message_function(severity: str, location_default: bool) -> Callable[..., str]:
+        def emit(*args: Any, print_location: bool = location_default, **kwargs: Any) -> str:
+            if not args:
+                raise TypeError(f"{severity}() missing 1 required positional argument: 'msg'")
+            host.user_message(severity, args, print_location)
+            return ""
+        return trusted(emit)
+
+    def print_location() -> str:
+        host.print_location()
+        return ""
+
+    def fatal(*args: Any) -> None:
+        fail(" ".join(map(str, args)))
+
+    def arg(name: str) -> str:
+        return host.args[name]
+
+    xacro = Namespace(
+        load_yaml=trusted(host.load_yaml), abs_filename=trusted(host.abs_filename), dotify=YamlDict,
+        arg=trusted(arg), message=message_function("message", False),
+        warning=message_function("warning", True), error=message_function("error", True),
+        print_location=trusted(print_location), fatal=trusted(fatal), tokenize=trusted(tokenize))
+    symbols["xacro"] = xacro
+    for name in ("load_yaml", "abs_filename", "dotify"):
+        symbols[name] = deprecated(xacro[name], name, "xacro")
+    return symbols
+
+
+def exposed_callables(symbols: dict[str, Any]) -> frozenset[int]:
+    """Identities of every callable the globals expose (the sandbox may call exactly these)."""
+    found: set[int] = set()
+    for value in symbols.values():
+        if isinstance(value, Namespace):
+            found.update(id(v) for v in value.values() if callable(v))
+        elif callable(value):
+            found.add(id(value))
+    return frozenset(found)

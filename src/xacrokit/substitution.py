@@ -1,0 +1,191 @@
+"""Substitution args `$(…)`: arg, env, optenv, find, dirname, cwd and eval, with roslaunch's rules."""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Protocol
+
+from .errors import fail
+from .expressions import ExpressionError, Policy, SandboxError, compile_expression, trusted
+
+VALID_COMMANDS = ["find", "env", "optenv", "dirname", "arg"]
+_FIRST_PASS = ("env", "optenv", "dirname", "arg", "find")
+_SECOND_PASS = ("find",)
+
+
+class Host(Protocol):
+    """What substitution needs from the processing context."""
+
+    policy: Policy
+    args: dict[str, str]
+
+    def arg_value(self, name: str) -> str: ...
+    def getenv(self, name: str) -> str | None: ...
+    def find_package(self, name: str) -> str: ...
+    def current_dirname(self) -> str: ...
+    def cwd(self) -> str: ...
+    def eval_builtins(self) -> dict[str, Any]: ...
+
+
+def substitute(text: str, host: Host) -> str:
+    """Resolve one `$(…)` token (the whole token text, with `$(` and `)`)."""
+    if text == "$(cwd)":
+        return host.cwd()
+    if text.startswith("$(eval ") and text.endswith(")"):
+        return evaluate(text[7:-1], host)
+    resolved = _resolve(text, host, _FIRST_PASS)
+    # A second pass for `find`, so arg values that contain $(find pkg) resolve too.
+    return _resolve(resolved, host, _SECOND_PASS)
+
+
+def _resolve(text: str, host: Host, commands: tuple[str, ...]) -> str:
+    resolved = text
+    for command_text in collect(text):
+        words = [w for w in command_text.split(" ") if w]
+        if not words or words[0] not in VALID_COMMANDS:
+            fail(f"Unknown substitution command [{command_text}]. Valid commands are {VALID_COMMANDS}",
+                 hint="use one of $(arg NAME), $(find PKG), $(env VAR), $(optenv VAR DEFAULT), "
+                      "$(dirname), $(cwd) or $(eval EXPR)")
+        command, args = words[0], words[1:]
+        if command in commands:
+            value = _COMMANDS[command](host, command_text, args)
+            resolved = resolved.replace(f"$({command_text})", value)
+    return resolved
+
+
+def _arg(host: Host, text: str, args: list[str]) -> str:
+    if not args:
+        fail(f"$(arg var) must specify a variable name [{text}]")
+    if len(args) > 1:
+        fail(f"$(arg var) may only specify one arg [{text}]")
+    return host.arg_value(args[0])
+
+
+def _env(host: Host, text: str, args: list[str]) -> str:
+    if len(args) != 1:
+        fail(f"$(env var) command only accepts one argument [{text}]")
+    value = host.getenv(args[0])
+    if value is None:
+        fail(f"environment variable '{args[0]}' is not set",
+             hint=f"set {args[0]} or use $(optenv {args[0]} DEFAULT)")
+    return value
+
+
+def _optenv(host: Host, text: str, args: list[str]) -> str:
+    if not args:
+        fail(f"$(optenv var) must specify an environment variable [{text}]")
+    value = host.getenv(args[0])
+    return value if value is not None else " ".join(args[1:])
+
+
+def _find(host: Host, text: str, args: list[str]) -> str:
+    if len(args) != 1:
+        fail(f"$(find pkg) accepts exactly one argument [{text}]")
+    return host.find_package(args[0])
+
+
+def _dirname(host: Host, text: str, args: list[str]) -> str:
+    return host.current_dirname()
+
+
+_COMMANDS = {"arg": _arg, "env": _env, "optenv": _optenv, "find": _find, "dirname": _dirname}
+
+_OUT, _DOLLAR, _LP, _IN = range(4)
+
+
+def collect(text: str) -> list[str]:
+    """The contents of every `$(…)` in `text` (roslaunch's state machine; no escapes, no nesting)."""
+    buffer: list[str] = []
+    found: list[str] = []
+    state = _OUT
+    for char in text:
+        if char == "$":
+            if state == _OUT:
+                state = _DOLLAR
+            elif state != _DOLLAR:
+                fail(f'Dollar signs "$" cannot be inside of substitution args [{text}]')
+        elif char == "(":
+            if state == _DOLLAR:
+                state = _LP
+            elif state != _OUT:
+                fail(f'Invalid left parenthesis "(" in substitution args [{text}]')
+        elif char == ")":
+            if state == _IN:
+                found.append("".join(buffer))
+                buffer.clear()
+            state = _OUT
+        elif state == _DOLLAR:
+            state = _OUT
+        elif state == _LP:
+            state = _IN
+        if state == _IN:
+            buffer.append(char)
+    return found
+
+
+def auto_value(value: str) -> Any:
+    """roslaunch's 'auto' typing of an arg value: float if it has a '.', else int, else bool, else text."""
+    try:
+        return float(value) if "." in value else int(value)
+    except ValueError:
+        pass
+    lowered = value.lower()
+    if lowered == "true" or lowered == "false":
+        return lowered.strip() == "true"
+    return value
+
+
+class _EvalNames(dict):
+    """Names for `$(eval)`: its functions first, then the args by bare name."""
+
+    __slots__ = ("args",)
+
+    def __init__(self, functions: dict[str, Any], args: dict[str, str]) -> None:
+        dict.__init__(self, functions)
+        dict.__setitem__(self, "__builtins__", {})
+        self.args = args
+
+    def __getitem__(self, key: str) -> Any:
+        try:
+            return dict.__getitem__(self, key)
+        except KeyError:
+            return auto_value(self.args[key])
+
+
+def evaluate(expression: str, host: Host) -> str:
+    """`$(eval EXPR)`: a sandboxed Python expression over the args, math and the roslaunch names."""
+    if "__" in expression:
+        fail("$(eval ...) may not contain double underscore expressions")
+    try:
+        compiled = compile_expression(expression)
+    except ExpressionError as exc:
+        fail(f"{exc.message} in $(eval {expression})")
+    names = _EvalNames(eval_functions(host), host.args)
+    try:
+        return str(host.policy.evaluate(compiled, names))
+    except SandboxError as exc:
+        fail(f"{exc} in $(eval {expression})")
+    except NameError as exc:
+        fail(f"{exc} in $(eval {expression})",
+             hint="bare names in $(eval) are args: declare it with <xacro:arg> or pass NAME:=VALUE")
+    except Exception as exc:   # the user's expression raised: report it as theirs
+        fail(f"{type(exc).__name__}: {exc} in $(eval {expression})")
+
+
+def eval_functions(host: Host) -> dict[str, Any]:
+    functions: dict[str, Any] = {k: v for k, v in math.__dict__.items() if not k.startswith("_")}
+    functions.update(host.eval_builtins())
+    functions.update({
+        "true": True, "false": False, "True": True, "False": False,
+        "arg": trusted(lambda name: auto_value(host.arg_value(name))),
+        "env": trusted(lambda name: _env(host, f"env {name}", [name])),
+        "optenv": trusted(lambda name, default="": _optenv_value(host, name, default)),
+        "find": trusted(lambda name: host.find_package(name)),
+        "dirname": trusted(lambda: host.current_dirname()),
+    })
+    return functions
+
+
+def _optenv_value(host: Host, name: str, default: str) -> str:
+    value = host.getenv(name)
+    return value if value is not None else default

@@ -1,0 +1,233 @@
+"""Scopes of properties and macros: lookup through parent scopes, lazy evaluation, literal typing."""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Iterator
+
+from .errors import XacroError, fail
+
+_MISSING = object()
+NO_BUILTINS: dict[str, Any] = {}   # shared, never written: expressions see no Python builtins
+
+
+class Unevaluated:
+    """A property value kept as text until first use (xacro's default lazy evaluation)."""
+
+    __slots__ = ("text", "where")
+
+    def __init__(self, text: str, where: Any = None) -> None:
+        self.text = text
+        self.where = where   # Pos of the defining element, for circular-definition reports
+
+    def __repr__(self) -> str:
+        return f"Unevaluated({self.text!r})"
+
+
+class Host:
+    """What a scope needs from its processing context (duck-typed to keep the layering one way)."""
+
+    def eval_text(self, text: str, scope: Scope) -> Any:   # pragma: no cover - interface
+        raise NotImplementedError
+
+    def warn(self, message: str) -> None:   # pragma: no cover - interface
+        raise NotImplementedError
+
+    def trace(self, scope: Scope, action: str, key: str, value: Any) -> None:   # pragma: no cover
+        raise NotImplementedError
+
+
+class Scope(dict):
+    """A table of names with a parent; the root is a plain dict of global symbols.
+
+    Scopes are dicts so that Python's `eval` can use one directly as its globals: a name in
+    `${}` is looked up through `__getitem__`, which walks the parent chain and evaluates lazy
+    properties in the scope that defined them. Each scope carries its own `__builtins__` entry
+    (an empty dict) so that no code evaluated with it can reach Python's builtins.
+    """
+
+    __slots__ = ("parent", "root", "host", "namespace", "resolving", "depth")
+
+    def __init__(self, parent: Scope | dict | None = None, host: Host | None = None,
+                 namespace: bool = False) -> None:
+        dict.__init__(self)
+        dict.__setitem__(self, "__builtins__", NO_BUILTINS)
+        if parent is None:
+            parent = {}
+        self.parent = parent
+        if isinstance(parent, Scope):
+            self.root = parent.root
+            self.host = host if host is not None else parent.host
+            self.depth = parent.depth + 1
+        else:
+            self.root = parent
+            self.host = host
+            self.depth = 0
+        self.namespace = namespace
+        self.resolving: list[str] = []
+
+    # -- lookup ---------------------------------------------------------------------------
+
+    def __getitem__(self, key: str) -> Any:
+        scope: Any = self
+        get = dict.get
+        while True:
+            value = get(scope, key, _MISSING)
+            if value is not _MISSING:
+                if type(value) is Unevaluated:
+                    return scope._resolve(key, value)
+                if scope.host is not None and scope.host.tracing:
+                    scope.host.trace(scope, "use", key, value)
+                return value
+            scope = scope.parent
+            if type(scope) is not Scope:
+                return scope[key]
+
+    def lookup(self, key: str, default: Any = None) -> Any:
+        try:
+            return self[key]
+        except KeyError:
+            return default
+
+    def __contains__(self, key: object) -> bool:
+        scope: Any = self
+        while type(scope) is Scope:
+            if dict.__contains__(scope, key):
+                return True
+            scope = scope.parent
+        return key in scope
+
+    def own(self, key: str) -> bool:
+        return dict.__contains__(self, key)
+
+    def _resolve(self, key: str, lazy: Unevaluated) -> Any:
+        if key in self.resolving:
+            cycle = " -> ".join(self.resolving[self.resolving.index(key):] + [key])
+            fail(f"circular variable definition: {cycle}",
+                 hint='Consider disabling lazy evaluation via lazy_eval="false"')
+        self.resolving.append(key)
+        try:
+            value = literal(self.host.eval_text(lazy.text, self))
+        except XacroError as err:
+            if lazy.where is not None:
+                err.notes.append(f"while evaluating property '{key}' defined at {lazy.where}")
+            raise
+        finally:
+            self.resolving.remove(key)
+        dict.__setitem__(self, key, value)
+        if self.host.tracing:
+            self.host.trace(self, "use", key, value)
+        return value
+
+    # -- definition -----------------------------------------------------------------------
+
+    def define(self, key: str, value: Any, lazy: bool, where: Any = None) -> None:
+        """Store a property as xacro does: literals typed now, other text evaluated on first use."""
+        if key in self.root:
+            self.host.warn(f"redefining global symbol: {key}")
+        value = literal(value)
+        if lazy and isinstance(value, str):
+            value = Unevaluated(value, where)
+        dict.__setitem__(self, key, value)
+        if self.host is not None and self.host.tracing:
+            self.host.trace(self, "set", key, value)
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.define(key, value, lazy=True)
+
+    def set_raw(self, key: str, value: Any) -> None:
+        """Store a value as is (macros, namespaces, blocks)."""
+        dict.__setitem__(self, key, value)
+
+    def remove(self, key: str) -> None:
+        """Remove `key` from this scope and every enclosing one (not from the globals)."""
+        scope: Any = self
+        while type(scope) is Scope:
+            dict.pop(scope, key, None)
+            scope = scope.parent
+        if key in self.root:
+            self.host.warn(f"Cannot remove global symbol: {key}")
+
+    def top(self) -> Scope:
+        """The outermost scope below the globals (the document's own top level)."""
+        scope = self
+        while type(scope.parent) is Scope:
+            scope = scope.parent
+        return scope
+
+    def names(self) -> Iterator[str]:
+        """Every name visible from here, innermost first (for did-you-mean hints)."""
+        scope: Any = self
+        seen: set[str] = set()
+        while True:
+            for key in dict.keys(scope):
+                if key not in seen and not key.startswith("__"):
+                    seen.add(key)
+                    yield key
+            if type(scope) is not Scope:
+                return
+            scope = scope.parent
+
+    def own_items(self) -> list[tuple[str, Any]]:
+        return [(k, v) for k, v in dict.items(self) if k != "__builtins__"]
+
+    def __repr__(self) -> str:
+        return f"Scope({dict(self.own_items())!r})"
+
+    __str__ = __repr__
+
+    def __bool__(self) -> bool:
+        return True
+
+    # dict's C methods would bypass lookups; keep the few that make sense for users.
+    def get(self, key: str, default: Any = None) -> Any:   # type: ignore[override]
+        return self.lookup(key, default)
+
+
+def literal(value: Any) -> Any:
+    """Type a property value as xacro 2.1.1 does on assignment.
+
+    `'quoted'` loses its quotes; text containing `_` stays text (Python would read `1_000` as a
+    number); otherwise int, then float, then the booleans true/True/false/False.
+    """
+    if not isinstance(value, str):
+        return value
+    if len(value) >= 2 and value[0] == "'" and value[-1] == "'":
+        return value[1:-1]
+    if "_" in value:
+        return value
+    try:
+        return int(value)
+    except ValueError:
+        pass
+    try:
+        return float(value)
+    except ValueError:
+        pass
+    if value == "true" or value == "True":
+        return True
+    if value == "false" or value == "False":
+        return False
+    return value
+
+
+def boolean(value: Any, condition: Any) -> bool:
+    """The truth of an evaluated condition: true/True/false/False, an integer, or any non-text value."""
+    if isinstance(value, str):
+        if value == "true" or value == "True":
+            return True
+        if value == "false" or value == "False":
+            return False
+        try:
+            return bool(int(value))
+        except ValueError:
+            pass
+    else:
+        try:
+            return bool(value)
+        except Exception:
+            pass
+    fail(f'Xacro conditional "{condition}" evaluated to "{value}", which is not a boolean expression.',
+         hint="use true/false, 1/0, or an expression such as ${x > 0}")
+
+
+MacroLookup = Callable[[str], Any]

@@ -1,0 +1,80 @@
+"""YAML for `xacro.load_yaml`: our own loader with xacro's unit tags, and dotted-access wrappers."""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Callable, Iterator
+
+import yaml
+
+# tag -> factor to the base unit (radians, metres)
+UNIT_TAGS: dict[str, float] = {
+    "!radians": 1.0,
+    "!degrees": math.pi / 180.0,
+    "!meters": 1.0,
+    "!millimeters": 0.001,
+    "!foot": 0.3048,
+    "!inches": 0.0254,
+}
+
+
+class YamlDict(dict):
+    """A YAML mapping whose keys can also be read as attributes (`arm.length`)."""
+
+    def __getattr__(self, key: str) -> Any:
+        if key.startswith("__"):
+            raise AttributeError(key)
+        try:
+            return wrap(dict.__getitem__(self, key))
+        except KeyError:
+            raise AttributeError(f"The yaml dictionary has no key '{key}'") from None
+
+    __getitem__ = __getattr__   # the reference raises the same error for d['missing']
+
+    def xacro_attribute(self, name: str) -> Any:
+        """Attribute access from `${}`: dict methods first, as Python's lookup does, then keys."""
+        if hasattr(dict, name):
+            return getattr(self, name)
+        return self.__getattr__(name)
+
+
+class YamlList(list):
+    """A YAML sequence whose items are wrapped on access, so nested mappings keep dotted access."""
+
+    def __getitem__(self, index: Any) -> Any:
+        return wrap(list.__getitem__(self, index))
+
+    def __iter__(self) -> Iterator[Any]:
+        for item in list.__iter__(self):
+            yield wrap(item)
+
+    def xacro_attribute(self, name: str) -> Any:
+        return getattr(self, name)
+
+
+def wrap(item: Any) -> Any:
+    if isinstance(item, dict):
+        return YamlDict(item)
+    if isinstance(item, list):
+        return YamlList(item)
+    return item
+
+
+def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
+    """A SafeLoader subclass with the unit tags; `evaluate_unit` computes a tag's expression."""
+
+    class Loader(yaml.SafeLoader):
+        pass
+
+    def unit_constructor(factor: float) -> Callable[[yaml.SafeLoader, yaml.Node], float]:
+        def construct(loader: yaml.SafeLoader, node: yaml.Node) -> float:
+            return float(evaluate_unit(loader.construct_scalar(node))) * factor
+        return construct
+
+    for tag, factor in UNIT_TAGS.items():
+        Loader.add_constructor(tag, unit_constructor(factor))
+    return Loader
+
+
+def load(text: str, loader: type) -> Any:
+    return wrap(yaml.load(text, Loader=loader))

@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:arg name="my-arg" default="d"/>
+  <x v="$(arg my-arg)"/>
+</robot>

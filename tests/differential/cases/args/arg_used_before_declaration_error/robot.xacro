@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <x v="$(arg a)"/>
+  <xacro:arg name="a" default="1"/>
+</robot>

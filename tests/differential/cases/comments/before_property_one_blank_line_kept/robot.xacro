@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <!-- kept -->
+
+  <xacro:property name="p" value="1"/>
+  <x v="${p}"/>
+</robot>

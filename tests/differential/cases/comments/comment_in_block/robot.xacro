@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:macro name="m" params="*b"><xacro:insert_block name="b"/></xacro:macro>
+  <xacro:m><blk><!-- in block --></blk></xacro:m>
+</robot>

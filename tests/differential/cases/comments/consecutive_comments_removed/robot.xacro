@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <!-- one -->
+  <!-- two -->
+  <!-- three -->
+  <xacro:property name="p" value="1"/>
+  <x/>
+</robot>

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:property name="p" value="42"/>
+  <!-- xacro:eval-comments -->
+  <!-- on: ${p} -->
+  <e/>
+  <!-- off again: ${p} -->
+</robot>

@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <!-- xacro:eval-comments -->
+  <!-- ${1} -->
+  <xacro:property name="p" value="1"/>
+  <x/>
+</robot>

@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <!-- same line -->   <xacro:property name="p" value="1"/>
+  <x/>
+</robot>

@@ -1,0 +1,4 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <x><!-- kept -->text<xacro:property name="p" value="1"/></x>
+</robot>

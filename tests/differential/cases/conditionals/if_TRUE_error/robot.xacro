@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:if value="TRUE">
+    <kept/>
+  </xacro:if>
+  <after/>
+</robot>

@@ -1,0 +1,2 @@
+<robot name="a"/>
+<robot name="b"/>

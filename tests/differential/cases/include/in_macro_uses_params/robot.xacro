@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:macro name="m" params="v"><xacro:include filename="inc.xacro"/></xacro:macro>
+  <xacro:m v="7"/>
+</robot>

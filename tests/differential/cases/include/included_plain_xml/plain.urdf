@@ -1,0 +1,3 @@
+<robot>
+  <link name="plain"/>
+</robot>

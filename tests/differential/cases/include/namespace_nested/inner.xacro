@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro">
+<xacro:property name="p" value="deep"/>
+<xacro:macro name="m"><x/></xacro:macro>
+</robot>

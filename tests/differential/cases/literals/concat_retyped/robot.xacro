@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:property name="p" value="${1}${2}"/>
+  <a v="${p + 1}">${p + 1}</a>
+</robot>

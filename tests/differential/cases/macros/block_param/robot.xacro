@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:macro name="m" params="*b">
+    <wrap>
+      <xacro:insert_block name="b"/>
+    </wrap>
+  </xacro:macro>
+  <xacro:m>
+    <origin xyz="1 2 3"/>
+  </xacro:m>
+</robot>

@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:macro name="m" params='a:="x y"'>
+    <x a="${a}"/>
+  </xacro:macro>
+  <xacro:m/>
+</robot>

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:property name="p" value="1"/>
+  <a v="${p}"/>
+  <xacro:property name="p" remove="true"/>
+  <xacro:property name="p" default="2"/>
+  <b v="${p}"/>
+</robot>

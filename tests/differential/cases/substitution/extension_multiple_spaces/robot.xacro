@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:arg name="x" default="1"/>
+  <x v="$(arg    x)"/>
+</robot>

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <a>
+    <!-- c -->
+    t
+    <b/>
+  </a>
+</robot>

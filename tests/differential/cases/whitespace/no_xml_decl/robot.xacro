@@ -1,0 +1,3 @@
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <a/>
+</robot>

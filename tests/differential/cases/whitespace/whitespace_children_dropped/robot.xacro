@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <a>
+
+
+     <b/>   <c/>
+
+  </a>
+</robot>

@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <a> </a>
+  <b>
+  </b>
+  <c>	</c>
+</robot>

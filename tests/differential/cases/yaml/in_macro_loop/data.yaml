@@ -1,0 +1,4 @@
+- name: a
+  len: 1
+- name: b
+  len: !millimeters 20

@@ -1,0 +1,1 @@
+v: from_sub

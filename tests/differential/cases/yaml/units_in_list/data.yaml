@@ -1,0 +1,2 @@
+- !degrees 180
+- !millimeters 1000

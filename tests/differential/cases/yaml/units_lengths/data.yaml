@@ -1,0 +1,4 @@
+m: !meters 2
+mm: !millimeters 5
+ft: !foot 1
+inch: !inches 10

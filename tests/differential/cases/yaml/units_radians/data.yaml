@@ -1,0 +1,2 @@
+a: !radians 1.5
+b: !radians pi/2
