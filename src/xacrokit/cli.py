@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import sys
 import tempfile
@@ -72,7 +73,8 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO) -
         return EXIT_ERROR
     parser = expand_parser(prog)
     try:
-        options = parser.parse_args(rest)
+        with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
+            options = parser.parse_args(rest)
     except SystemExit as exc:
         return EXIT_ERROR if exc.code else EXIT_OK
     if options.input is None:
@@ -129,6 +131,11 @@ def write_output(text: str, path: str | None, stdout: TextIO) -> None:
     if path is None:
         stdout.write(text)
         stdout.flush()
+        return
+    if os.path.exists(path) and not os.path.isfile(path):
+        # a device or pipe such as /dev/stdout: nothing to replace atomically
+        with open(path, "w", encoding="utf-8") as out:
+            out.write(text)
         return
     folder = os.path.dirname(path)
     if folder:

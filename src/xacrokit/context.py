@@ -199,8 +199,8 @@ class Context:
         return os.path.abspath(self.root_dir)
 
     def eval_builtins(self) -> dict[str, Any]:
-        return {name: self.globals[name] for name in
-                ("list", "dict", "map", "len", "str", "float", "int", "bool", "min", "max", "round")}
+        """The Python functions `$(eval)` offers: the same ones `${}` offers in `python.`."""
+        return dict(self.globals["python"])
 
     # -- the comment-removal marker ------------------------------------------------------------
 

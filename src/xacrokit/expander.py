@@ -267,7 +267,9 @@ class Expander:
             raise self._locate(err, node, "value")
         if not name:
             fail("xacro:attribute: empty name", node.pos, stack=ctx.frame)
-        container.attrs[str(name)] = str(value)
+        # minidom writes a falsy non-text value as nothing and crashes on any other non-text
+        # value; we write the latter as its str.
+        container.attrs[str(name)] = value if isinstance(value, str) else (str(value) if value else "")
 
     def conditional(self, node: Element, container: Element, macros: Scope, symbols: Scope,
                     has_next: bool) -> None:

@@ -23,12 +23,12 @@ ALLOWED_NODES: frozenset[type] = frozenset({
     ast.Sub, ast.Mult, ast.Div, ast.Mod, ast.Pow, ast.LShift, ast.RShift, ast.BitOr, ast.BitXor,
     ast.BitAnd, ast.FloorDiv, ast.Invert, ast.Not, ast.UAdd, ast.USub, ast.Eq, ast.NotEq, ast.Lt,
     ast.LtE, ast.Gt, ast.GtE, ast.Is, ast.IsNot, ast.In, ast.NotIn, ast.comprehension,
-    ast.arguments, ast.arg, ast.keyword,
+    ast.arguments, ast.arg, ast.keyword, ast.NamedExpr,
 })
 
 # The names the rewritten code calls; they are the lambda's parameters, so user code can
 # neither see nor shadow them (user names may not start with '_').
-_ATTR, _CALL, _BINOP = "_xk_attr", "_xk_call", "_xk_binop"
+_ATTR, _CALL, _BINOP, _STORE = "_xk_attr", "_xk_call", "_xk_binop", "_xk_store"
 _GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<"}
 
 
@@ -49,12 +49,13 @@ class SandboxError(Exception):
 class Compiled:
     """A checked, compiled expression: plain code, or a lambda taking the choke-point functions."""
 
-    __slots__ = ("source", "code", "guarded")
+    __slots__ = ("source", "code", "guarded", "stores")
 
-    def __init__(self, source: str, code: types.CodeType, guarded: bool) -> None:
+    def __init__(self, source: str, code: types.CodeType, guarded: bool, stores: bool = False) -> None:
         self.source = source
         self.code = code
         self.guarded = guarded
+        self.stores = stores   # uses `name := value`, which defines a property (as in xacro)
 
 
 @lru_cache(maxsize=65536)
@@ -74,13 +75,13 @@ def compile_expression(source: str) -> Compiled:
     if not rewriter.guarded:
         return Compiled(text, compile(ast.fix_missing_locations(ast.Expression(body)),
                                       "<expression>", "eval"), False)
-    params = [ast.arg(arg=name) for name in (_ATTR, _CALL, _BINOP)]
+    params = [ast.arg(arg=name) for name in (_ATTR, _CALL, _BINOP, _STORE)]
     wrapper = ast.Expression(ast.Lambda(
         args=ast.arguments(posonlyargs=[], args=params, kwonlyargs=[], kw_defaults=[], defaults=[]),
         body=body))
     module = compile(ast.fix_missing_locations(wrapper), "<expression>", "eval")
     lambda_code = next(c for c in module.co_consts if isinstance(c, types.CodeType))
-    return Compiled(text, lambda_code, True)
+    return Compiled(text, lambda_code, True, rewriter.stores)
 
 
 def _check(tree: ast.AST) -> None:
@@ -110,6 +111,14 @@ class _Rewriter(ast.NodeTransformer):
 
     def __init__(self) -> None:
         self.guarded = False
+        self.stores = False
+
+    def visit_NamedExpr(self, node: ast.NamedExpr) -> ast.AST:
+        self.stores = True
+        value = self.visit(node.value)
+        return ast.copy_location(
+            ast.Call(func=self._helper(_STORE), args=[ast.Constant(node.target.id), value],
+                     keywords=[]), node)
 
     def _helper(self, name: str) -> ast.Name:
         self.guarded = True
@@ -173,12 +182,18 @@ class Policy:
         self.namespace_types = namespace_types
         self.allowed_callables = callables or frozenset()
         self.formatter = _SandboxFormatter(self)
-        self.helpers = (self.getattr, self.call, self.binop)
+        self.helpers = (self.getattr, self.call, self.binop, _no_store)
 
     def evaluate(self, compiled: Compiled, scope: dict) -> Any:
-        if compiled.guarded:
-            return types.FunctionType(compiled.code, scope)(*self.helpers)
-        return eval(compiled.code, scope)
+        if not compiled.guarded:
+            return eval(compiled.code, scope)
+        helpers = self.helpers
+        if compiled.stores:
+            def store(name: str, value: Any) -> Any:
+                scope[name] = value
+                return value
+            helpers = (self.getattr, self.call, self.binop, store)
+        return types.FunctionType(compiled.code, scope)(*helpers)
 
     # attribute access --------------------------------------------------------------------
 
@@ -269,6 +284,10 @@ class Policy:
                 raise SandboxError(f"the product exceeds the integer size limit of "
                                    f"{limits.max_int_bits} bits (--max-int-bits)")
         return left * right
+
+
+def _no_store(name: str, value: Any) -> Any:   # pragma: no cover - never reached
+    raise SandboxError("assignment is not available here")
 
 
 def _is_data(obj: Any) -> bool:

@@ -167,6 +167,15 @@ class Scope(dict):
                 return
             scope = scope.parent
 
+    def xacro_attribute(self, name: str) -> Any:
+        """`ns.name` from `${}`: include namespaces read their names; other scopes are opaque."""
+        if not self.namespace:
+            raise AttributeError(f"'Table' object has no attribute '{name}'")
+        try:
+            return self[name]
+        except KeyError:
+            raise NameError(f"name '{name}' is not defined") from None
+
     def own_items(self) -> list[tuple[str, Any]]:
         return [(k, v) for k, v in dict.items(self) if k != "__builtins__"]
 

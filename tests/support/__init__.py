@@ -1,0 +1,1 @@
+"""Shared test helpers: running the reference and xacrokit side by side on the same input."""
