@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import os
 import sys
+import threading
 from typing import Any, Callable, Mapping
 
 from .context import Context, Options
 from .dom import Document
-from .errors import Diagnostic, XacroError, fail
+from .errors import Diagnostic, InternalError, XacroError, fail
 from .expander import Expander
 from .loader import parse_source, read_source
 from .packages import PackageResolver
@@ -111,21 +112,76 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
     resolver = PackageResolver(explicit, options.environ, opened, use_environment=True)
     ctx = Context(options, mappings, resolver, report)
     ctx.filestack.append(name)
-    limit = sys.getrecursionlimit()
-    needed = 100 * options.max_macro_depth + 10_000
     try:
-        if limit < needed:
-            sys.setrecursionlimit(needed)
         document = parse_source(source)
-        expanded = Expander(ctx).expand_document(document)
+        expanded = run_deep(Expander(ctx).expand_document, document)
     except RecursionError:
         fail("the document is nested too deeply to process", ctx.here, stack=ctx.frame,
              hint="a macro or include probably recurses without end")
-    finally:
-        if limit < needed:
-            sys.setrecursionlimit(limit)
+    except XacroError:
+        raise
+    except Exception as exc:   # a bug of ours: say where we were, never a bare traceback
+        raise InternalError(exc, ctx.here, ctx.frame) from exc
     expanded.children[0:0] = banner(name if name is not None else "<string>")
     return Result(expanded, name or "<string>", ctx, diagnostics)
+
+
+STACK_BYTES = 512 * 1024 * 1024   # address space only; pages are used as deep recursion needs them
+RECURSION_LIMIT = 2_000_000
+_deep = threading.local()
+# Python's recursion limit is one setting for the whole process; it is raised while at least
+# one expansion runs and put back when the last one ends (the only shared state we keep).
+_limit_lock = threading.Lock()
+_limit_holders: list[int] = [0, 0]   # active expansions, the limit to restore
+
+
+def run_deep(function: Callable[..., Any], *args: Any) -> Any:
+    """Run `function` where deep recursion is safe: a thread with a big stack and a high limit.
+
+    Deeply recursive macros and long chains of lazy properties recurse in Python and, through
+    `eval`, in C; the main thread's stack would overflow long before our own limits apply.
+    """
+    if getattr(_deep, "active", False):
+        return function(*args)
+    outcome: dict[str, Any] = {}
+
+    def target() -> None:
+        _deep.active = True
+        try:
+            outcome["value"] = function(*args)
+        except BaseException as exc:   # handed to the calling thread below
+            outcome["error"] = exc
+
+    _raise_recursion_limit()
+    try:
+        previous = threading.stack_size()
+        threading.stack_size(STACK_BYTES)
+        try:
+            worker = threading.Thread(target=target, name="xacrokit", daemon=True)
+            worker.start()
+        finally:
+            threading.stack_size(previous)
+        worker.join()
+    finally:
+        _restore_recursion_limit()
+    if "error" in outcome:
+        raise outcome["error"]
+    return outcome["value"]
+
+
+def _raise_recursion_limit() -> None:
+    with _limit_lock:
+        if _limit_holders[0] == 0:
+            _limit_holders[1] = sys.getrecursionlimit()
+            sys.setrecursionlimit(max(RECURSION_LIMIT, _limit_holders[1]))
+        _limit_holders[0] += 1
+
+
+def _restore_recursion_limit() -> None:
+    with _limit_lock:
+        _limit_holders[0] -= 1
+        if _limit_holders[0] == 0:
+            sys.setrecursionlimit(_limit_holders[1])
 
 
 __all__ = ["Result", "expand_file", "expand_string", "process_file", "process_string",

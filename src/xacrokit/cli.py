@@ -86,16 +86,19 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO) -
         stderr.write("xacro: in-order processing became default in ROS Melodic. You can drop the option.\n")
     reporter = diagnostic_printer(stderr)
     from .api import expand_file
-    from .errors import XacroError
+    from .errors import InternalError, XacroError
     try:
         result = expand_file(options.input, mappings, packages=dict(options.package),
                              root_dir=options.root_dir, on_warning=reporter, verbosity=verbosity)
         text = " ".join(result.deps) if options.just_deps else result.text
+    except InternalError as err:
+        report_internal_error(stderr, err, verbosity)
+        return EXIT_ERROR
     except XacroError as err:
         stderr.write(err.render() + "\n")
         return EXIT_ERROR
-    except Exception:   # a bug in xacrokit, not the user's input
-        report_internal_error(stderr, verbosity)
+    except Exception as exc:   # a bug in xacrokit outside the expansion itself
+        report_internal_error(stderr, InternalError(exc, None, None), verbosity)
         return EXIT_ERROR
     try:
         write_output(text, options.output, stdout)
@@ -115,15 +118,12 @@ def diagnostic_printer(stderr: TextIO) -> Callable[[object], None]:
     return report
 
 
-def report_internal_error(stderr: TextIO, verbosity: int) -> None:
-    exc = sys.exc_info()[1]
-    stderr.write(f"error: internal error in xacrokit: {type(exc).__name__}: {exc}\n"
-                 "  this is a bug in xacrokit, not in your file; please report it with the input "
-                 "that triggers it\n")
-    if verbosity >= 3:
-        traceback.print_exc(file=stderr)
-    else:
-        stderr.write("  (run with -vv to see the traceback)\n")
+def report_internal_error(stderr: TextIO, err: object, verbosity: int) -> None:
+    """A bug of ours: the location being processed and a request to report; -vv adds the traceback."""
+    stderr.write(getattr(err, "render")() + "\n")
+    cause = getattr(err, "cause", None)
+    if verbosity >= 3 and cause is not None:
+        traceback.print_exception(type(cause), cause, cause.__traceback__, file=stderr)
 
 
 def write_output(text: str, path: str | None, stdout: TextIO) -> None:

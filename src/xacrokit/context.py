@@ -13,7 +13,7 @@ import yaml
 
 from . import yamlio
 from .dom import Document, Marker
-from .errors import Diagnostic, XacroError, fail
+from .errors import Diagnostic, XacroError, did_you_mean, fail
 from .expressions import ExpressionError, Limits, Policy, compile_expression
 from .interpolate import eval_text
 from .loader import parse_file
@@ -34,6 +34,7 @@ class Options:
     root_dir: str | None = None
     trusted: bool = True
     max_macro_depth: int = 10_000
+    max_property_depth: int = 30_000
     max_include_depth: int = 200
     max_elements: int = 5_000_000
     max_output_bytes: int = 1 << 30
@@ -62,12 +63,14 @@ class Context:
         self.frame: Frame | None = None
         self.here: Pos | None = None
         self.deps: list[str] = []
+        self.declared_args: dict[str, tuple[str, Any]] = {}   # name -> (default text, element)
         self.env_read: dict[str, str | None] = {}
         self.documents: dict[str, Document] = {}
         self.marker = Marker()
         self.marker_list: list | None = None   # the child list holding the marker, if placed
         self.marker_generation = 0
         self.elements = 0
+        self.property_depth = 0
         self.max_collection = options.max_collection
         self.globals = build_globals(self)
         limits = Limits(options.max_int_bits, options.max_string_length, options.max_collection)
@@ -165,14 +168,27 @@ class Context:
 
     # -- substitution args (Host of substitution) --------------------------------------------
 
+    def declare_arg(self, name: str, default: str, node: Any) -> None:
+        self.declared_args.setdefault(name, (default, node))
+
     def arg_value(self, name: str) -> str:
         try:
             return self.args[name]
         except KeyError:
-            declared = ", ".join(f"{k}:={v}" for k, v in sorted(self.args.items())) or "none"
-            fail(f"Undefined substitution argument {name}",
-                 hint=f"pass `{name}:=VALUE` on the command line, or declare "
-                      f"<xacro:arg name=\"{name}\" default=\"...\"/> (known args: {declared})")
+            fail(f"Undefined substitution argument {name}", hint=self.arg_hint(name))
+
+    def arg_hint(self, name: str) -> str:
+        hint = f"pass `{name}:=VALUE` on the command line, or declare it with " \
+               f"<xacro:arg name=\"{name}\" default=\"...\"/>"
+        guess = did_you_mean(name, self.args)
+        if guess:
+            hint = f"{guess} - or {hint}"
+        if self.declared_args:
+            listed = "; ".join(f"{k} (default '{d}', {n.pos})" for k, (d, n) in self.declared_args.items())
+            hint += f". Declared args: {listed}"
+        else:
+            hint += ". No xacro:arg is declared"
+        return hint
 
     def getenv(self, name: str) -> str | None:
         value = self.environ.get(name)

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from typing import NoReturn
+import difflib
+import unicodedata
+from typing import Iterable, NoReturn
 
 from .source import Frame, Pos
 
@@ -55,6 +57,9 @@ class XacroError(Exception):
         self.notes = list(notes or [])
         self.cause = cause
         self.span: tuple[int, int | None] | None = None   # offset/length inside the evaluated text
+        self.snippet: str | None = None   # the failing ${...} or $(...) as written, to find it again
+        self.via_property = False   # raised while evaluating a lazy property (located at its definition)
+        self.used_at = False        # the use site has been noted
 
     @property
     def file(self) -> str | None:
@@ -92,6 +97,16 @@ class XacroError(Exception):
         return f"{self.pos}: {self.message}" if self.pos is not None else self.message
 
 
+class InternalError(XacroError):
+    """A bug in xacrokit (not in the user's input), reported with the location being processed."""
+
+    def __init__(self, exc: BaseException, pos: Pos | None, stack: Frame | None) -> None:
+        super().__init__(f"internal error: {type(exc).__name__}: {exc}", pos, stack,
+                         hint="this is a bug in xacrokit, not in your file; please report it "
+                              "with the input that triggers it (run with -vv for the traceback)",
+                         cause=exc)
+
+
 def fail(message: str, pos: Pos | None = None, *, stack: Frame | None = None,
          hint: str | None = None, notes: list[str] | None = None,
          cause: BaseException | None = None) -> NoReturn:
@@ -108,13 +123,24 @@ def excerpt(pos: Pos | None) -> list[str]:
         return []
     gutter = str(pos.line)
     pad = " " * len(gutter)
-    # Tabs are kept in the quoted line; mirror them under it so the caret lines up.
-    lead = "".join(ch if ch == "\t" else " " for ch in text[: max(pos.col - 1, 0)])
+    # Tabs are kept in the quoted line and wide characters take two columns, so the caret
+    # lines up under the right character in a terminal.
+    lead = "".join("\t" if ch == "\t" else " " * _width(ch) for ch in text[: max(pos.col - 1, 0)])
     width = 1
     if pos.end is not None and pos.end > pos.col:
-        width = pos.end - pos.col + 1
+        width = sum(_width(ch) for ch in text[pos.col - 1: pos.end]) or 1
     marker = "^" + "~" * (width - 1)
     return [f"    {gutter} | {text}", f"    {pad} | {lead}{marker}"]
+
+
+def _width(char: str) -> int:
+    return 2 if unicodedata.east_asian_width(char) in ("W", "F") else 1
+
+
+def did_you_mean(name: str, candidates: Iterable[str]) -> str | None:
+    """'did you mean 'x'?' for the closest candidate, if one is close enough."""
+    close = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.6)
+    return f"did you mean '{close[0]}'?" if close else None
 
 
 def render_stack(frame: Frame | None, trim: bool = True) -> list[str]:

@@ -7,7 +7,6 @@ minidom lists in place, so no sibling list is ever re-scanned (the reference's q
 from __future__ import annotations
 
 import ast
-import difflib
 import glob
 import os
 import re
@@ -15,7 +14,8 @@ from typing import Any, Callable
 
 from .context import Context
 from .dom import COMMENT, ELEMENT, MARKER, TEXT, Comment, Document, Element, Text
-from .errors import XacroError, fail
+from .errors import XacroError, did_you_mean, fail
+from .locate import attribute_position, text_position
 from .macros import Macro
 from .source import Frame, Pos
 from .symbols import Scope, boolean, literal
@@ -151,20 +151,20 @@ class Expander:
         try:
             self._property(node, symbols, name, value, default, remove, scope, lazy)
         except XacroError as err:
-            raise self._locate(err, node, "name")
+            raise self._place(err, node.pos)
         self.finish(marker, container.children)
 
     def _property(self, node: Element, table: Scope, name: Any, value: str | None,
                   default: str | None, remove: str | None, scope: str | None,
                   lazy: str | None) -> None:
         ctx = self.ctx
-        name = ctx.eval_text(name, table)
+        name = self.evaluate(node, "name", name, table)
         if not is_valid_name(name):
             fail(f"Property names must be valid python identifiers: {name}",
                  hint="use letters, digits and underscores, not starting with a digit or a keyword")
         if name.startswith("__"):
             fail(f"Property names must not start with double underscore:{name}")
-        removing = boolean(ctx.eval_text(remove or "false", table), remove)
+        removing = self.condition(node, "remove", remove or "false", table, remove)
         if (value is not None) + (default is not None) + bool(removing) > 1:
             fail(f"Property attributes default, value, and remove are mutually exclusive: {name}")
         if removing and name in table:
@@ -180,7 +180,7 @@ class Expander:
         if value is None:
             name = "**" + name
             stored = node   # a block property: its children, expanded where it is inserted
-        lazy_eval = boolean(ctx.eval_text(lazy or "true", table), lazy)
+        lazy_eval = self.condition(node, "lazy_eval", lazy or "true", table, lazy)
         target = table
         if scope == "global":
             target = table.top()
@@ -197,8 +197,9 @@ class Expander:
                 while target.namespace and type(target.parent) is Scope:
                     target = target.parent
         if not lazy_eval and isinstance(stored, str):
-            stored = ctx.eval_text(stored, table)
-        target.define(name, stored, lazy=lazy_eval, where=node.pos)
+            stored = self.evaluate(node, "value" if value is not None else "default", stored, table)
+        target.define(name, stored, lazy=lazy_eval,
+                      where=(node, "value" if node.attrs.get("value") is not None else "default"))
 
     def macro(self, node: Element, container: Element, macros: Scope, symbols: Scope,
               has_next: bool) -> None:
@@ -226,11 +227,9 @@ class Expander:
         ctx = self.ctx
         ctx.here = node.pos
         name, default = self.attributes(node, ["name", "default"], [])
+        ctx.declare_arg(name, default, node)
         if name not in ctx.args:
-            try:
-                ctx.args[name] = str(ctx.eval_text(default, symbols))
-            except XacroError as err:
-                raise self._locate(err, node, "default")
+            ctx.args[name] = str(self.evaluate(node, "default", default, symbols))
         marker = self.remove_previous_comments(container.children, has_next)
         self.finish(marker, container.children)
 
@@ -239,10 +238,7 @@ class Expander:
         ctx = self.ctx
         ctx.here = node.pos
         (raw,) = self.attributes(node, ["xacro:name"], [], check=False)
-        try:
-            name = ctx.eval_text(raw, symbols)
-        except XacroError as err:
-            raise self._locate(err, node, "xacro:name")
+        name = self.evaluate(node, "xacro:name", raw, symbols)
         if not name:
             fail("xacro:element: empty name", node.pos, stack=ctx.frame)
         if not isinstance(name, str):
@@ -257,14 +253,8 @@ class Expander:
         ctx = self.ctx
         ctx.here = node.pos
         raw_name, raw_value = self.attributes(node, ["name", "value"], [], check=False)
-        try:
-            name = ctx.eval_text(raw_name, symbols)
-        except XacroError as err:
-            raise self._locate(err, node, "name")
-        try:
-            value = ctx.eval_text(raw_value, symbols)
-        except XacroError as err:
-            raise self._locate(err, node, "value")
+        name = self.evaluate(node, "name", raw_name, symbols)
+        value = self.evaluate(node, "value", raw_value, symbols)
         if not name:
             fail("xacro:attribute: empty name", node.pos, stack=ctx.frame)
         # minidom writes a falsy non-text value as nothing and crashes on any other non-text
@@ -277,10 +267,7 @@ class Expander:
         marker = self.remove_previous_comments(container.children, has_next)
         ctx.here = node.pos
         (condition,) = self.attributes(node, ["value"], [])
-        try:
-            keep = boolean(ctx.eval_text(condition, symbols), condition)
-        except XacroError as err:
-            raise self._locate(err, node, "value")
+        keep = self.condition(node, "value", condition, symbols, condition)
         if node.tag == "xacro:unless":
             keep = not keep
         if keep:
@@ -300,7 +287,7 @@ class Expander:
         else:
             blocks = sorted(k.lstrip("*") for k in symbols.names() if k.startswith("*"))
             fail(f'Undefined block "{name}"', node.pos, stack=ctx.frame,
-                 hint=_did_you_mean(name, blocks) or
+                 hint=did_you_mean(name, blocks) or
                  ("declare it as *NAME or **NAME in the macro's params" if not blocks else
                   "blocks here: " + ", ".join(blocks)))
         copy = self.eval_element(block, macros, symbols)
@@ -316,10 +303,7 @@ class Expander:
         spec, namespace, optional = self.attributes(node, ["filename"], ["ns", "optional"])
         ns_macros, ns_symbols = macros, symbols
         if namespace:
-            try:
-                ns_name = str(ctx.eval_text(namespace, symbols))
-            except XacroError as err:
-                raise self._locate(err, node, "ns")
+            ns_name = str(self.evaluate(node, "ns", namespace, symbols))
             ns_macros = Scope({}, ctx, namespace=True)
             macros.set_raw(ns_name, ns_macros)
             ns_symbols = Scope(symbols, ctx, namespace=True)
@@ -358,10 +342,7 @@ class Expander:
 
     def include_files(self, node: Element, spec: str, symbols: Scope) -> list[str]:
         ctx = self.ctx
-        try:
-            pattern = ctx.abs_filename(str(ctx.eval_text(spec, symbols)))
-        except XacroError as err:
-            raise self._locate(err, node, "filename")
+        pattern = ctx.abs_filename(str(self.evaluate(node, "filename", spec, symbols)))
         if _GLOB.search(pattern):
             names = sorted(glob.glob(pattern))
             if not names:
@@ -388,10 +369,7 @@ class Expander:
         (raw,) = self.attributes(node, ["macro"], [], check=False)
         if not raw:
             fail("xacro:call is missing the 'macro' attribute", node.pos, stack=ctx.frame)
-        try:
-            name = str(ctx.eval_text(raw, symbols))
-        except XacroError as err:
-            raise self._locate(err, node, "macro")
+        name = str(self.evaluate(node, "macro", raw, symbols))
         attrs = {k: v for k, v in node.attrs.items() if k != "macro"}
         renamed = Element(XACRO + name, attrs, node.children, node.pos)
         if renamed.tag == "xacro:call":
@@ -408,7 +386,7 @@ class Expander:
         if found is None:
             known = sorted(k for k, v in _visible_macros(macros))
             fail(f"unknown macro name: {node.tag}", node.pos, stack=ctx.frame,
-                 hint=_did_you_mean(name, known))
+                 hint=did_you_mean(name, known))
         scoped_macros, scoped_symbols, macro = found
         frame = Frame("macro", name, node.pos, macro.pos, ctx.frame)
         if frame.depth > ctx.options.max_macro_depth:
@@ -423,10 +401,7 @@ class Expander:
                 fail(f'Invalid parameter "{attr}"', node.pos, stack=ctx.frame,
                      hint=_param_hint(macro, attr))
             params.remove(attr)
-            try:
-                local_symbols.define(attr, ctx.eval_text(value, symbols), lazy=False)
-            except XacroError as err:
-                raise self._locate(err, node, attr)
+            local_symbols.define(attr, self.evaluate(node, attr, value, symbols), lazy=False)
         # The call element's children (the blocks) are expanded in the caller's scope first.
         call = Element(node.tag, {}, [], node.pos, ctx.frame)
         self.expand_children(node.children, call, macros, symbols)
@@ -452,7 +427,7 @@ class Expander:
                 try:
                     value = self.default_value(forward, default, symbols, name)
                 except XacroError as err:
-                    raise err.located(node.pos, frame)
+                    raise self._locate_default(err, macro, default, node, frame)
                 local_symbols.define(param, value, lazy=False)
                 params.remove(param)
         if params:
@@ -469,6 +444,21 @@ class Expander:
         self.import_namespaces(container, body.attrs, node)
         ctx.adopt(body.children, container.children)
         self.finish(marker, container.children)
+
+    def _locate_default(self, err: XacroError, macro: Macro, default: str | None, call: Element,
+                        frame: Frame) -> XacroError:
+        """A failing default is shown in the macro's params (and the call is noted)."""
+        if err.pos is None and default is not None and macro.body is not None:
+            params = macro.body.attrs.get("params", "")
+            at = params.find(default)
+            if at >= 0 and err.span is not None:
+                err.span = (at + err.span[0], err.span[1])
+            elif at >= 0:
+                err.span = (at, len(default))
+            err.pos = attribute_position(macro.body, "params", err.span)
+            err.notes.append(f"while evaluating the default of a parameter of macro '{macro.name}' "
+                             f"(defaults are evaluated in the caller's scope)")
+        return self._place(err, call.pos).located(call.pos, frame)
 
     def default_value(self, forward: str | None, default: str | None, symbols: Scope,
                       macro: str) -> Any:
@@ -493,6 +483,22 @@ class Expander:
             HANDLERS.get(tag, Expander.call_macro)(self, node, container, macros, symbols, has_next)
         else:
             container.children.append(self.eval_element(node, macros, symbols))
+
+    def condition(self, node: Element, attribute: str, text: str, symbols: Scope,
+                  written: str | None) -> bool:
+        """An attribute's truth value (xacro's boolean rules); errors located at the attribute."""
+        value = self.evaluate(node, attribute, text, symbols)
+        try:
+            return boolean(value, written)
+        except XacroError as err:
+            raise self._locate(err, node, attribute)
+
+    def evaluate(self, node: Element, attribute: str, text: str, symbols: Scope) -> Any:
+        """Evaluate one attribute's text; an error is located at that attribute."""
+        try:
+            return self.ctx.eval_text(text, symbols)
+        except XacroError as err:
+            raise self._locate(err, node, attribute)
 
     def attributes(self, node: Element, required: list[str], optional: list[str],
                    check: bool = True) -> list[Any]:
@@ -524,19 +530,22 @@ class Expander:
                     container.attrs[name] = value
 
     def _locate(self, err: XacroError, node: Element, attribute: str | None) -> XacroError:
-        if err.pos is None:
-            err.pos = attribute_position(node, attribute, err.span)
-            if err.frame is None:
-                err.frame = self.ctx.frame
-        elif err.frame is None:
-            err.frame = self.ctx.frame
-        return err
+        """Give an error from evaluating `attribute` of `node` its position (if it has none)."""
+        where = attribute_position(node, attribute, err.span)
+        return self._place(err, where)
 
     def _locate_text(self, err: XacroError, node: Any) -> XacroError:
+        where = text_position(node, err.span, err.snippet)
+        return self._place(err, where)
+
+    def _place(self, err: XacroError, where: Pos | None) -> XacroError:
         if err.pos is None:
-            err.pos = text_position(node, err.span)
-            if err.frame is None:
-                err.frame = self.ctx.frame
+            err.pos = where
+        elif where is not None and err.via_property and not err.used_at:
+            err.used_at = True
+            err.notes.append(f"needed at {where}")
+        if err.frame is None:
+            err.frame = self.ctx.frame
         return err
 
 
@@ -605,64 +614,7 @@ def is_valid_name(name: Any) -> bool:
             and isinstance(tree.body[0].value, ast.Name) and tree.body[0].value.id == name)
 
 
-def _did_you_mean(name: str, candidates: list[str]) -> str | None:
-    close = difflib.get_close_matches(name, candidates, n=1, cutoff=0.6)
-    return f"did you mean '{close[0]}'?" if close else None
-
-
 def _param_hint(macro: Macro, attr: str) -> str:
-    guess = _did_you_mean(attr, [p for p in macro.params if not p.startswith("*")])
+    guess = did_you_mean(attr, [p for p in macro.params if not p.startswith("*")])
     declared = f"macro '{macro.name}' is declared with params=\"{macro.signature()}\""
     return f"{guess} ({declared})" if guess else declared
-
-
-def attribute_position(node: Element, attribute: str | None, span: tuple[int, int | None] | None) -> Pos | None:
-    """Where an attribute's value (or a span inside it) is in the source, found from the element start."""
-    pos = node.pos
-    if pos is None or pos.file is None or attribute is None:
-        return pos
-    source = pos.file
-    start = source.offset(pos.line, pos.col)
-    found = re.compile(r"\s" + re.escape(attribute) + r"\s*=\s*([\"'])").search(source.text, start)
-    tag_end = source.text.find(">", start)
-    if not found or (tag_end >= 0 and found.start() > _tag_end(source.text, start)):
-        return pos
-    value_start = found.end()
-    offset, length = (span if span is not None else (0, None))
-    line, col = source.position(value_start + offset)
-    end = col + length - 1 if length else None
-    if span is None:
-        closing = source.text.find(found.group(1), value_start)
-        if closing > value_start:
-            end_line, end_col = source.position(closing - 1)
-            end = end_col if end_line == line else None
-    return Pos(source, line, col, end)
-
-
-def _tag_end(text: str, start: int) -> int:
-    """The offset of the '>' closing the start tag at `start` (quotes may contain '>')."""
-    quote = None
-    for index in range(start, len(text)):
-        char = text[index]
-        if quote:
-            if char == quote:
-                quote = None
-        elif char in "\"'":
-            quote = char
-        elif char == ">":
-            return index
-    return len(text)
-
-
-def text_position(node: Any, span: tuple[int, int | None] | None) -> Pos | None:
-    """Where a span of a text or comment node is; expat reports where the text ends."""
-    pos = node.pos
-    if pos is None or pos.file is None:
-        return pos
-    source = pos.file
-    data = getattr(node, "data", "")
-    end = source.offset(pos.line, pos.col)
-    raw_start = max(0, end - len(data))
-    offset, length = span if span is not None else (0, None)
-    line, col = source.position(min(raw_start + offset, len(source.text)))
-    return Pos(source, line, col, col + length - 1 if length else None)

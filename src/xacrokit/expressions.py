@@ -35,11 +35,13 @@ _GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<"}
 class ExpressionError(Exception):
     """An expression that cannot be compiled: bad syntax or a construct the sandbox refuses."""
 
-    def __init__(self, message: str, offset: int | None = None, length: int | None = None) -> None:
+    def __init__(self, message: str, offset: int | None = None, length: int | None = None,
+                 hint: str | None = None) -> None:
         super().__init__(message)
         self.message = message
-        self.offset = offset      # 0-based column inside the expression text
+        self.offset = offset      # 0-based offset inside the expression text as written
         self.length = length
+        self.hint = hint
 
 
 class SandboxError(Exception):
@@ -62,14 +64,22 @@ class Compiled:
 def compile_expression(source: str) -> Compiled:
     """Parse, check and compile one expression (pure, hence memoised)."""
     text = source.strip()
+    lead = len(source) - len(source.lstrip())
     try:
         tree = ast.parse(text, "<expression>", mode="eval")
     except SyntaxError as exc:
-        offset = (exc.offset - 1) if exc.offset else None
-        raise ExpressionError(f"invalid syntax: {exc.msg}", offset) from None
+        offset = None
+        if exc.offset and (exc.lineno or 1) == 1:
+            offset = lead + min(exc.offset - 1, len(text))
+        raise ExpressionError(f"invalid syntax: {exc.msg}", offset, 1, _syntax_hint(text)) from None
     except (ValueError, MemoryError, RecursionError) as exc:
         raise ExpressionError(f"invalid expression: {exc}") from None
-    _check(tree)
+    try:
+        _check(tree)
+    except ExpressionError as exc:
+        if exc.offset is not None:
+            exc.offset += lead
+        raise
     rewriter = _Rewriter()
     body = rewriter.visit(tree.body)
     if not rewriter.guarded:
@@ -82,6 +92,17 @@ def compile_expression(source: str) -> Compiled:
     module = compile(ast.fix_missing_locations(wrapper), "<expression>", "eval")
     lambda_code = next(c for c in module.co_consts if isinstance(c, types.CodeType))
     return Compiled(text, lambda_code, True, rewriter.stores)
+
+
+def _syntax_hint(text: str) -> str | None:
+    """A hint for the usual slips: unbalanced brackets and unclosed quotes."""
+    for opening, closing, what in (("(", ")", "parentheses"), ("[", "]", "brackets")):
+        opened, closed = text.count(opening), text.count(closing)
+        if opened != closed:
+            return f"the {what} do not balance: {opened} '{opening}' but {closed} '{closing}'"
+    if text.count("'") % 2 or text.count('"') % 2:
+        return "a string is not closed: check the quotes"
+    return None
 
 
 def _check(tree: ast.AST) -> None:

@@ -4,14 +4,17 @@ from __future__ import annotations
 
 from typing import Any
 
-from .errors import XacroError, fail
+from .errors import XacroError, did_you_mean
 from .expressions import ExpressionError, SandboxError, compile_expression
 from .lexer import ESCAPE, EXPR, EXTENSION, INVALID, TEXT, Token, lex
 from .substitution import substitute
 
 
 def eval_text(text: str, scope: Any, ctx: Any) -> Any:
-    """The value of `text` in `scope`: a lone `${}` keeps its type, anything else becomes a string."""
+    """The value of `text` in `scope`: a lone `${}` keeps its type, anything else becomes a string.
+
+    Errors carry `span`, the offset and length of the failing token in `text`.
+    """
     if "$" not in text:
         return text
     tokens = lex(text)
@@ -22,8 +25,10 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
             _eval_token(token, scope, ctx)
         bad = tokens[-1]
         err = XacroError(f"invalid expression: {bad.value}",
-                         hint="a '$' must start ${...} or $(...); write $$ for a literal '$' before '{' or '('")
+                         hint="a '$' must start ${...} or $(...); write $$ for a literal '$' "
+                              "before '{' or '('")
         err.span = (bad.offset, len(bad.value))
+        err.snippet = bad.value
         raise err
     if len(tokens) == 1:
         return _eval_token(tokens[0], scope, ctx)
@@ -37,22 +42,37 @@ def _eval_token(token: Token, scope: Any, ctx: Any) -> Any:
     if kind == EXPR:
         return _eval_expression(token, scope, ctx)
     if kind == EXTENSION:
-        inner = eval_text(token.value, scope, ctx)
+        inner = _inner(token, scope, ctx)
         try:
             return substitute(f"$({inner})", ctx)
         except XacroError as err:
             _mark(err, token)
             raise
-    fail(f"invalid expression: {token.value}")
+    raise AssertionError(f"unexpected token {token!r}")   # pragma: no cover
+
+
+def _inner(token: Token, scope: Any, ctx: Any) -> Any:
+    """The token's contents with their own ${}/$() substituted (xacro evaluates them first)."""
+    try:
+        return eval_text(token.value, scope, ctx)
+    except XacroError as err:
+        if err.span is not None and err.pos is None:
+            offset, length = err.span
+            err.span = (token.offset + 2 + offset, length)
+        raise
 
 
 def _eval_expression(token: Token, scope: Any, ctx: Any) -> Any:
-    source = eval_text(token.value, scope, ctx)
+    source = str(_inner(token, scope, ctx))
     try:
         compiled = compile_expression(source)
     except ExpressionError as exc:
-        err = XacroError(exc.message, notes=[f"when evaluating expression '{token.value}'"])
-        err.span = (token.offset + 2 + (exc.offset or 0), exc.length)
+        err = XacroError(exc.message, notes=[f"when evaluating expression '{token.value}'"],
+                         hint=exc.hint)
+        if exc.offset is not None and source == token.value:
+            err.span = (token.offset + 2 + exc.offset, exc.length or 1)
+        else:
+            _mark(err, token)
         raise err from None
     try:
         return ctx.policy.evaluate(compiled, scope)
@@ -60,6 +80,8 @@ def _eval_expression(token: Token, scope: Any, ctx: Any) -> Any:
         _mark(err, token)
         err.notes.append(f"when evaluating expression '{token.value}'")
         raise
+    except NameError as exc:
+        raise _name_error(exc, token, scope) from None
     except SandboxError as exc:
         raise _expression_error(str(exc), token) from None
     except RecursionError:
@@ -67,16 +89,36 @@ def _eval_expression(token: Token, scope: Any, ctx: Any) -> Any:
     except MemoryError:
         raise _expression_error("expression ran out of memory", token) from None
     except Exception as exc:   # the user's expression raised: report it as theirs
-        raise _expression_error(str(exc) or type(exc).__name__, token, exc) from None
+        message = str(exc)
+        if not message or isinstance(exc, KeyError):
+            message = f"{type(exc).__name__}: {message}" if message else type(exc).__name__
+        raise _expression_error(message, token, exc, getattr(exc, "hint", None)) from None
 
 
-def _expression_error(message: str, token: Token, exc: BaseException | None = None) -> XacroError:
-    err = XacroError(message, notes=[f"when evaluating expression '{token.value}'"], cause=exc)
+def _name_error(exc: NameError, token: Token, scope: Any) -> XacroError:
+    message = str(exc)
+    name = getattr(exc, "name", None)
+    if name and hasattr(scope, "names"):
+        guess = did_you_mean(name, scope.names())
+        if guess:
+            message = f"{message} ({guess})"
+    return _expression_error(message, token, exc,
+                             getattr(exc, "hint", None) or "define it with <xacro:property name=\"...\" "
+                             "value=\"...\"/> before it is used, or pass it as a macro parameter")
+
+
+def _expression_error(message: str, token: Token, exc: BaseException | None = None,
+                      hint: str | None = None) -> XacroError:
+    err = XacroError(message, notes=[f"when evaluating expression '{token.value}'"], cause=exc,
+                     hint=hint)
     _mark(err, token)
     return err
 
 
 def _mark(err: XacroError, token: Token) -> None:
     """Remember where in the evaluated text the failing token is (the expander maps it to a column)."""
-    if getattr(err, "span", None) is None and err.pos is None:
-        err.span = (token.offset, len(token.value) + (3 if token.kind in (EXPR, EXTENSION) else 0))
+    if err.span is None and err.pos is None:
+        width = len(token.value) + (3 if token.kind in (EXPR, EXTENSION) else 0)
+        err.span = (token.offset, width)
+        opener = "${" if token.kind == EXPR else "$("
+        err.snippet = f"{opener}{token.value}{'}' if token.kind == EXPR else ')'}"

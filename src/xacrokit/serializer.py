@@ -70,37 +70,47 @@ def write_node(node: object, out: list[str], indent: str, addindent: str, newl: 
         _write_doctype(node, out, newl)
 
 
-def _write_element(element: Element, out: list[str], indent: str, addindent: str, newl: str) -> None:
-    tag = element.tag
-    attrs = element.attrs
-    if attrs:
-        parts = [indent, "<", tag]
-        for name in sorted(attrs):
-            parts.append(f' {name}="{escape(attrs[name])}"')
-        out.append("".join(parts))
-    else:
-        out.append(f"{indent}<{tag}")
-    children = element.children
-    if not children:
-        out.append(f"/>{newl}")
-        return
-    if len(children) == 1 and (children[0].kind == TEXT or children[0].kind == MARKER):
-        out.append(f">{escape(children[0].data)}</{tag}>{newl}")
-        return
-    out.append(f">{newl}")
-    inner = indent + addindent
-    for child in children:
-        kind = child.kind
-        if kind == TEXT or kind == MARKER:
-            data = child.data
-            if not data or data.isspace():
-                continue
-            out.append(escape(f"{inner}{data}{newl}"))
-        elif kind == ELEMENT:
-            _write_element(child, out, inner, addindent, newl)
+def _write_element(root: Element, out: list[str], indent: str, addindent: str, newl: str) -> None:
+    """Write an element and its subtree (iteratively, so any depth works)."""
+    append = out.append
+    # A stack of (children iterator, indent of the children, closing text) for open elements.
+    stack: list[tuple] = []
+    element, level = root, indent
+    while True:
+        if element is not None:
+            tag = element.tag
+            attrs = element.attrs
+            if attrs:
+                append(level + "<" + tag + "".join(
+                    f' {name}="{escape(attrs[name])}"' for name in sorted(attrs)))
+            else:
+                append(f"{level}<{tag}")
+            children = element.children
+            if not children:
+                append(f"/>{newl}")
+            elif len(children) == 1 and (children[0].kind == TEXT or children[0].kind == MARKER):
+                append(f">{escape(children[0].data)}</{tag}>{newl}")
+            else:
+                append(f">{newl}")
+                stack.append((iter(children), level + addindent, f"{level}</{tag}>{newl}"))
+            element = None
+        if not stack:
+            return
+        children_iter, inner, closing = stack[-1]
+        for child in children_iter:
+            kind = child.kind
+            if kind == ELEMENT:
+                element, level = child, inner
+                break
+            if kind == TEXT or kind == MARKER:
+                data = child.data
+                if data and not data.isspace():
+                    append(escape(f"{inner}{data}{newl}"))
+            else:
+                write_node(child, out, inner, addindent, newl)
         else:
-            write_node(child, out, inner, addindent, newl)
-    out.append(f"{indent}</{tag}>{newl}")
+            stack.pop()
+            append(closing)
 
 
 def _write_doctype(node: object, out: list[str], newl: str) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any, Callable, Iterator
 
 from .errors import XacroError, fail
+from .locate import attribute_position
 
 _MISSING = object()
 NO_BUILTINS: dict[str, Any] = {}   # shared, never written: expressions see no Python builtins
@@ -17,7 +18,13 @@ class Unevaluated:
 
     def __init__(self, text: str, where: Any = None) -> None:
         self.text = text
-        self.where = where   # Pos of the defining element, for circular-definition reports
+        self.where = where   # (defining element, attribute name), for messages
+
+    def position(self, span: Any = None) -> Any:
+        if self.where is None:
+            return None
+        node, attribute = self.where
+        return attribute_position(node, attribute, span)
 
     def __repr__(self) -> str:
         return f"Unevaluated({self.text!r})"
@@ -101,18 +108,36 @@ class Scope(dict):
 
     def _resolve(self, key: str, lazy: Unevaluated) -> Any:
         if key in self.resolving:
-            cycle = " -> ".join(self.resolving[self.resolving.index(key):] + [key])
-            fail(f"circular variable definition: {cycle}",
+            cycle = self.resolving[self.resolving.index(key):] + [key]
+            notes = []
+            for name in cycle[:-1]:
+                value = dict.get(self, name)
+                where = value.position() if type(value) is Unevaluated else None
+                notes.append(f"'{name}' is defined at {where} as \"{getattr(value, 'text', value)}\""
+                             if where else f"'{name}' is \"{getattr(value, 'text', value)}\"")
+            first = dict.get(self, cycle[0])
+            fail(f"circular variable definition: {' -> '.join(cycle)}",
+                 first.position() if type(first) is Unevaluated else None, notes=notes,
                  hint='Consider disabling lazy evaluation via lazy_eval="false"')
+        host = self.host
+        host.property_depth += 1
+        if host.property_depth > host.options.max_property_depth:
+            host.property_depth = 0
+            fail(f"properties refer to each other more than {host.options.max_property_depth} deep "
+                 f"(evaluating '{key}')", lazy.position(),
+                 hint="raise the limit with --max-property-depth N")
         self.resolving.append(key)
         try:
-            value = literal(self.host.eval_text(lazy.text, self))
+            value = literal(host.eval_text(lazy.text, self))
         except XacroError as err:
-            if lazy.where is not None:
-                err.notes.append(f"while evaluating property '{key}' defined at {lazy.where}")
+            if err.pos is None and lazy.where is not None:
+                err.pos = lazy.position(err.span)
+                err.notes.append(f"while evaluating property '{key}'")
+                err.via_property = True
             raise
         finally:
             self.resolving.remove(key)
+            host.property_depth -= 1
         dict.__setitem__(self, key, value)
         if self.host.tracing:
             self.host.trace(self, "use", key, value)
@@ -129,7 +154,7 @@ class Scope(dict):
             value = Unevaluated(value, where)
         dict.__setitem__(self, key, value)
         if self.host is not None and self.host.tracing:
-            self.host.trace(self, "set", key, value)
+            self.host.trace(self, "set", key, value.text if type(value) is Unevaluated else value)
 
     def __setitem__(self, key: str, value: Any) -> None:
         self.define(key, value, lazy=True)
