@@ -7,7 +7,7 @@ import sys
 import threading
 from typing import Any, Callable, Mapping
 
-from .context import Context, Options
+from .context import UNTRUSTED_LIMITS, Context, Options
 from .dom import Document
 from .errors import Diagnostic, InternalError, XacroError, fail
 from .expander import Expander
@@ -52,7 +52,7 @@ class Result:
 def expand_file(path: Any, mappings: Mapping[str, Any] | None = None, *,
                 packages: Mapping[str, Any] | None = None, root_dir: Any = None,
                 on_warning: Callable[[Diagnostic], None] | None = None,
-                options: Options | None = None, **settings: Any) -> Result:
+                options: Options | None = None, observer: Any = None, **settings: Any) -> Result:
     """Expand a xacro file; raises XacroError (with file, line, column and stack) on bad input."""
     name = os.fspath(path)
     options = _options(options, root_dir, settings)
@@ -63,13 +63,13 @@ def expand_file(path: Any, mappings: Mapping[str, Any] | None = None, *,
         fail(f"{exc.strerror or 'cannot read file'}: {name}",
              hint="check the path; relative paths are taken from the current directory"
              + (" (--root-dir)" if options.root_dir else ""))
-    return _expand(source, name, mappings, packages, options, on_warning, opened)
+    return _expand(source, name, mappings, packages, options, on_warning, opened, observer)
 
 
 def expand_string(text: str, filename: Any = None, mappings: Mapping[str, Any] | None = None, *,
                   packages: Mapping[str, Any] | None = None, root_dir: Any = None,
                   on_warning: Callable[[Diagnostic], None] | None = None,
-                  options: Options | None = None, **settings: Any) -> Result:
+                  options: Options | None = None, observer: Any = None, **settings: Any) -> Result:
     """Expand xacro text; `filename` (if given) names it in messages and anchors relative paths."""
     name = os.fspath(filename) if filename is not None else None
     options = _options(options, root_dir, settings)
@@ -77,7 +77,7 @@ def expand_string(text: str, filename: Any = None, mappings: Mapping[str, Any] |
         text = text.replace("\r\n", "\n").replace("\r", "\n")
     source = SourceFile(name or "<string>", text)
     opened = os.path.join(options.root_dir or os.curdir, name) if name else None
-    return _expand(source, name, mappings, packages, options, on_warning, opened)
+    return _expand(source, name, mappings, packages, options, on_warning, opened, observer)
 
 
 def process_file(path: Any, mappings: Mapping[str, Any] | None = None, **kwargs: Any) -> str:
@@ -92,7 +92,16 @@ def process_string(text: str, filename: Any = None, mappings: Mapping[str, Any] 
 
 
 def _options(options: Options | None, root_dir: Any, settings: dict[str, Any]) -> Options:
-    options = Options(**{**(vars(options) if options else {}), **settings})
+    """Options from an Options object and keyword settings; untrusted runs get tighter limits."""
+    given = {k: v for k, v in settings.items() if v is not None}
+    if "allow_dirs" in given:
+        given["allow_dirs"] = tuple(os.fspath(d) for d in given["allow_dirs"])
+    base = dict(vars(options)) if options else {}
+    if not given.get("trusted", base.get("trusted", True)):
+        for name, value in UNTRUSTED_LIMITS.items():
+            if name not in given and (options is None or getattr(options, name) == getattr(Options, name)):
+                base[name] = value
+    options = Options(**{**base, **given})
     if root_dir is not None:
         options.root_dir = os.fspath(root_dir)
     return options
@@ -100,7 +109,8 @@ def _options(options: Options | None, root_dir: Any, settings: dict[str, Any]) -
 
 def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | None,
             packages: Mapping[str, Any] | None, options: Options,
-            on_warning: Callable[[Diagnostic], None] | None, opened: str | None) -> Result:
+            on_warning: Callable[[Diagnostic], None] | None, opened: str | None,
+            observer: Any = None) -> Result:
     diagnostics: list[Diagnostic] = []
 
     def report(diagnostic: Diagnostic) -> None:
@@ -109,11 +119,16 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
             on_warning(diagnostic)
 
     explicit = {k: os.fspath(v) for k, v in (packages or {}).items()}
-    resolver = PackageResolver(explicit, options.environ, opened, use_environment=True)
-    ctx = Context(options, mappings, resolver, report)
+    # Untrusted: $(find) answers only from the explicit --package maps.
+    resolver = PackageResolver(explicit, options.environ, opened if options.trusted else None,
+                               use_environment=options.trusted)
+    ctx = Context(options, mappings, resolver, report, opened)
+    if observer is not None:
+        ctx.observe(observer)
     ctx.filestack.append(name)
     try:
         document = parse_source(source)
+        ctx.documents[opened or "<string>"] = document
         expanded = run_deep(Expander(ctx).expand_document, document)
     except RecursionError:
         fail("the document is nested too deeply to process", ctx.here, stack=ctx.frame,

@@ -8,7 +8,7 @@ import os
 import sys
 import tempfile
 import traceback
-from typing import Callable, Sequence, TextIO
+from typing import Any, Callable, Sequence, TextIO
 
 REMAP = ":="
 EXIT_OK, EXIT_FINDINGS, EXIT_ERROR = 0, 1, 2
@@ -62,16 +62,57 @@ def expand_parser(prog: str) -> argparse.ArgumentParser:
                              "3 log top-level properties, 4 log all properties)")
     parser.add_argument("--package", action="append", type=package_option, default=[],
                         metavar="NAME=DIR", help="where $(find NAME) points (repeatable)")
+    parser.add_argument("--untrusted", action="store_true",
+                        help="the file is not trusted: reads only below its folder, the --package "
+                             "folders and --allow-dir, no environment variables, tighter limits")
+    parser.add_argument("--allow-dir", action="append", default=[], metavar="DIR",
+                        help="a folder untrusted files may also read (repeatable)")
+    add_limit_options(parser)
     return parser
 
 
-def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO) -> int:
+LIMITS = {
+    "max_elements": "most elements the output may have",
+    "max_output_bytes": "largest output, in bytes",
+    "max_string_length": "longest string an expression may build",
+    "max_collection": "most items a list or range may have",
+    "max_int_bits": "largest integer, in bits",
+    "max_work": "most steps of work all expressions together may do",
+    "max_macro_depth": "deepest nesting of macro calls",
+    "max_include_depth": "deepest nesting of includes",
+    "max_property_depth": "deepest chain of properties referring to each other",
+}
+
+
+def add_limit_options(parser: argparse.ArgumentParser) -> None:
+    group = parser.add_argument_group("limits (safe defaults; raise them for unusual files)")
+    for name, meaning in LIMITS.items():
+        group.add_argument("--" + name.replace("_", "-"), dest=name, type=int, metavar="N",
+                           default=None, help=meaning)
+
+
+def limit_settings(options: argparse.Namespace) -> dict[str, Any]:
+    """The safety settings given on the command line (limits, --untrusted, --allow-dir)."""
+    settings: dict[str, Any] = {name: getattr(options, name) for name in LIMITS
+                                if getattr(options, name, None) is not None}
+    if getattr(options, "untrusted", False):
+        settings["trusted"] = False
+    if getattr(options, "allow_dir", None):
+        settings["allow_dirs"] = tuple(options.allow_dir)
+    return settings
+
+
+def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
+               allow_lint: bool = False) -> int:
     try:
         mappings, rest = split_mappings(argv)
     except UsageError as exc:
         stderr.write(f"{prog}: error: {exc}\n")
         return EXIT_ERROR
     parser = expand_parser(prog)
+    if allow_lint:
+        parser.add_argument("--lint", action="store_true",
+                            help="also report silent mistakes (see `xacrokit lint`) on stderr")
     try:
         with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
             options = parser.parse_args(rest)
@@ -88,8 +129,18 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO) -
     from .api import expand_file
     from .errors import InternalError, XacroError
     try:
-        result = expand_file(options.input, mappings, packages=dict(options.package),
-                             root_dir=options.root_dir, on_warning=reporter, verbosity=verbosity)
+        if getattr(options, "lint", False):
+            from .lint import lint_file
+            report = lint_file(options.input, mappings, packages=dict(options.package),
+                               root_dir=options.root_dir, on_warning=reporter, verbosity=verbosity,
+                               **limit_settings(options))
+            result = report.result
+            for finding in report.findings:
+                reporter(finding)
+        else:
+            result = expand_file(options.input, mappings, packages=dict(options.package),
+                                 root_dir=options.root_dir, on_warning=reporter, verbosity=verbosity,
+                                 **limit_settings(options))
         text = " ".join(result.deps) if options.just_deps else result.text
     except InternalError as err:
         report_internal_error(stderr, err, verbosity)
@@ -157,7 +208,98 @@ def write_output(text: str, path: str | None, stdout: TextIO) -> None:
         raise
 
 
-SUBCOMMANDS: dict[str, Callable[[Sequence[str], TextIO, TextIO], int]] = {}
+def input_parser(prog: str, description: str) -> argparse.ArgumentParser:
+    """The arguments every subcommand that reads a xacro file shares."""
+    parser = argparse.ArgumentParser(prog=prog, description=description,
+                                     usage=f"{prog} [options] FILE [name:=value ...]")
+    parser.add_argument("input", metavar="FILE", help="the .xacro (or .urdf) file")
+    parser.add_argument("--root-dir", dest="root_dir", metavar="DIR", default=None,
+                        help="set the root directory to resolve relative paths to")
+    parser.add_argument("--package", action="append", type=package_option, default=[],
+                        metavar="NAME=DIR", help="where $(find NAME) points (repeatable)")
+    return parser
+
+
+def parse_input_args(parser: argparse.ArgumentParser, argv: Sequence[str], stdout: TextIO,
+                     stderr: TextIO) -> tuple[argparse.Namespace | None, dict[str, str], int]:
+    try:
+        mappings, rest = split_mappings(argv)
+    except UsageError as exc:
+        stderr.write(f"{parser.prog}: error: {exc}\n")
+        return None, {}, EXIT_ERROR
+    try:
+        with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
+            return parser.parse_args(rest), mappings, EXIT_OK
+    except SystemExit as exc:
+        return None, {}, EXIT_ERROR if exc.code else EXIT_OK
+
+
+def run_lint(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
+    """`xacrokit lint FILE`: report silent mistakes; exit 0 when clean, 1 with findings, 2 on errors."""
+    parser = input_parser("xacrokit lint", "Report mistakes that still expand, but not as meant.")
+    parser.add_argument("--strict", action="store_true", help="exit 1 on any finding (the default)")
+    options, mappings, code = parse_input_args(parser, argv, stdout, stderr)
+    if options is None:
+        return code
+    from .errors import InternalError, XacroError
+    from .lint import lint_file
+    reporter = diagnostic_printer(stderr)
+    try:
+        report = lint_file(options.input, mappings, packages=dict(options.package),
+                           root_dir=options.root_dir, on_warning=reporter)
+    except InternalError as err:
+        report_internal_error(stderr, err, 1)
+        return EXIT_ERROR
+    except XacroError as err:
+        stderr.write(err.render() + "\n")
+        return EXIT_ERROR
+    for finding in report.findings:
+        stdout.write(finding.render() + "\n")
+    count = len(report.findings)
+    stdout.write(f"{options.input}: {count} finding{'s' if count != 1 else ''}\n")
+    return EXIT_FINDINGS if count else EXIT_OK
+
+
+def run_args(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
+    """`xacrokit args FILE`: the declared xacro:args, their defaults and where they are declared."""
+    parser = input_parser("xacrokit args", "List the <xacro:arg>s a file declares, with their defaults.")
+    parser.add_argument("--format", choices=["text", "json"], default="text")
+    options, mappings, code = parse_input_args(parser, argv, stdout, stderr)
+    if options is None:
+        return code
+    from .api import expand_file
+    from .errors import InternalError, XacroError
+    from .lint import args_table
+    try:
+        result = expand_file(options.input, mappings, packages=dict(options.package),
+                             root_dir=options.root_dir, on_warning=lambda d: None)
+    except InternalError as err:
+        report_internal_error(stderr, err, 1)
+        return EXIT_ERROR
+    except XacroError as err:
+        stderr.write(err.render() + "\n")
+        return EXIT_ERROR
+    rows = args_table(result)
+    if options.format == "json":
+        import json
+        stdout.write(json.dumps([{"name": n, "default": d, "declared_at": w,
+                                  "value": result.context.args.get(n)} for n, d, w in rows],
+                                indent=2) + "\n")
+        return EXIT_OK
+    if not rows:
+        stdout.write(f"{options.input} declares no xacro:arg\n")
+        return EXIT_OK
+    table = [("ARG", "DEFAULT", "DECLARED AT")] + rows
+    widths = [max(len(row[i]) for row in table) for i in range(2)]
+    for name, default, where in table:
+        stdout.write(f"{name:<{widths[0]}}  {default:<{widths[1]}}  {where}\n".rstrip() + "\n")
+    return EXIT_OK
+
+
+SUBCOMMANDS: dict[str, Callable[[Sequence[str], TextIO, TextIO], int]] = {
+    "lint": run_lint,
+    "args": run_args,
+}
 
 
 def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None,
@@ -170,7 +312,7 @@ def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None,
         argv = argv[1:]
     elif argv and argv[0] in SUBCOMMANDS:
         return SUBCOMMANDS[argv[0]](argv[1:], stdout, stderr)
-    return run_expand(argv, "xacrokit", stdout, stderr)
+    return run_expand(argv, "xacrokit", stdout, stderr, allow_lint=True)
 
 
 def xacro_main(argv: Sequence[str] | None = None, stdout: TextIO | None = None,

@@ -14,13 +14,14 @@ import yaml
 from . import yamlio
 from .dom import Document, Marker
 from .errors import Diagnostic, XacroError, did_you_mean, fail
-from .expressions import ExpressionError, Limits, Policy, compile_expression
+from .expressions import ExpressionError, compile_expression
+from .sandbox import Limits, Policy
 from .interpolate import eval_text
 from .loader import parse_file
 from .namespace import Namespace, build_globals, exposed_callables
 from .packages import InvalidPackageName, PackageNotFound, PackageResolver
 from .source import Frame, Pos
-from .symbols import Scope
+from .symbols import Scope, Unevaluated
 from .yamlio import YamlDict, YamlList
 
 Reporter = Callable[[Diagnostic], None]
@@ -36,23 +37,35 @@ class Options:
     max_macro_depth: int = 10_000
     max_property_depth: int = 30_000
     max_include_depth: int = 200
-    max_elements: int = 5_000_000
-    max_output_bytes: int = 1 << 30
+    max_elements: int = 500_000
+    max_output_bytes: int = 100 << 20
     max_string_length: int = 10_000_000
-    max_collection: int = 10_000_000
+    max_collection: int = 5_000_000
+    max_work: int = 20_000_000
     max_int_bits: int = 1 << 16
     environ: Mapping[str, str] | None = None
-    extra: dict[str, Any] = field(default_factory=dict)
+    allow_dirs: tuple[str, ...] = ()
+
+
+# Tighter limits for --untrusted (trusted=False), used unless a limit is given explicitly.
+UNTRUSTED_LIMITS = {
+    "max_macro_depth": 1_000, "max_property_depth": 5_000, "max_include_depth": 50,
+    "max_elements": 100_000, "max_output_bytes": 20 << 20, "max_string_length": 1_000_000,
+    "max_collection": 500_000, "max_work": 2_000_000, "max_int_bits": 4_096,
+}
 
 
 class Context:
     """One run of the processor over one input document."""
 
     def __init__(self, options: Options, mappings: Mapping[str, Any] | None,
-                 resolver: PackageResolver, reporter: Reporter | None = None) -> None:
+                 resolver: PackageResolver, reporter: Reporter | None = None,
+                 input_path: str | None = None) -> None:
         self.options = options
         self.verbosity = options.verbosity
         self.tracing = options.verbosity > 2
+        self.observer: Any = None   # a lint.Observer, when linting
+        self.watching = self.tracing
         self.root_dir = options.root_dir or os.curdir
         self.environ = os.environ if options.environ is None else options.environ
         # Mappings are copied (xacro:arg defaults are added to ours, never to the caller's).
@@ -73,10 +86,12 @@ class Context:
         self.property_depth = 0
         self.max_collection = options.max_collection
         self.globals = build_globals(self)
-        limits = Limits(options.max_int_bits, options.max_string_length, options.max_collection)
+        limits = Limits(options.max_int_bits, options.max_string_length, options.max_collection,
+                        options.max_work)
         self.policy = Policy(limits, (Scope, Namespace, YamlDict, YamlList),
                              exposed_callables(self.globals))
         self._yaml_loader: type | None = None
+        self.guard = None if options.trusted else FileGuard(options, input_path, resolver.explicit)
 
     # -- text evaluation (Host of symbols.Scope) --------------------------------------------
 
@@ -103,6 +118,22 @@ class Context:
     def print_location(self) -> None:
         self.reporter(Diagnostic("note", "current location", self.here, self.frame))
 
+    def observe(self, observer: Any) -> None:
+        self.observer = observer
+        self.watching = True
+
+    def on_use(self, scope: Scope, key: str, value: Any) -> None:
+        if self.tracing:
+            self.trace(scope, "use", key, value)
+        if self.observer is not None:
+            self.observer.use(scope, key)
+
+    def on_define(self, scope: Scope, key: str, value: Any, where: Any) -> None:
+        if self.tracing:
+            self.trace(scope, "set", key, value.text if isinstance(value, Unevaluated) else value)
+        if self.observer is not None:
+            self.observer.defined(scope, key, where, key in scope.root, self.here)
+
     def trace(self, scope: Scope, action: str, key: str, value: Any) -> None:
         if self.verbosity > 3 or (self.verbosity > 2 and type(scope.parent) is not Scope):
             where = self.filestack[-1] if self.filestack else None
@@ -127,6 +158,8 @@ class Context:
 
     def load_document(self, filename: str) -> Document:
         path = self.open_path(filename)
+        if self.guard is not None:
+            self.guard.check(path, filename)
         document = self.documents.get(path)
         if document is None:
             document = parse_file(path, filename, self.frame)
@@ -135,15 +168,19 @@ class Context:
 
     def load_yaml(self, filename: str) -> Any:
         path = self.abs_filename(str(filename))
+        if self.guard is not None:
+            self.guard.check(path, path)
         try:
             with open(path, encoding="utf-8") as handle:
                 text = handle.read()
         except OSError as exc:
-            fail(f"cannot read YAML file '{path}': {exc.strerror}", self.here, stack=self.frame,
+            fail(f"cannot read YAML file '{path}': {exc.strerror}",
                  hint="the path is taken relative to the file being processed")
         self.filestack.append(path)
         try:
-            return yamlio.load(text, self._yaml())
+            return yamlio.load(text, self._yaml(), self.options.max_collection)
+        except ValueError as exc:
+            fail(f"{exc} in '{path}'")
         except yaml.YAMLError as exc:
             mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
             from .source import SourceFile
@@ -162,8 +199,8 @@ class Context:
     def _evaluate_unit(self, text: str) -> Any:
         try:
             compiled = compile_expression(text)
-        except ExpressionError:
-            fail(f"invalid expression: {text}")
+        except ExpressionError as exc:
+            fail(f"invalid expression: {text} ({exc.message})")
         return self.policy.evaluate(compiled, self.new_scope())
 
     # -- substitution args (Host of substitution) --------------------------------------------
@@ -171,7 +208,12 @@ class Context:
     def declare_arg(self, name: str, default: str, node: Any) -> None:
         self.declared_args.setdefault(name, (default, node))
 
+    def note_arg(self, name: str) -> None:
+        if self.observer is not None:
+            self.observer.arg_used(name)
+
     def arg_value(self, name: str) -> str:
+        self.note_arg(name)
         try:
             return self.args[name]
         except KeyError:
@@ -190,7 +232,13 @@ class Context:
             hint += ". No xacro:arg is declared"
         return hint
 
-    def getenv(self, name: str) -> str | None:
+    def getenv(self, name: str, required: bool = False) -> str | None:
+        """An environment variable; in untrusted mode none are visible (optenv takes its default)."""
+        if self.guard is not None:
+            if required:
+                fail(f"environment variables are not available in untrusted mode: $(env {name})",
+                     hint=f"use $(optenv {name} DEFAULT), which takes its default here")
+            return None
         value = self.environ.get(name)
         self.env_read[name] = value
         return value
@@ -255,3 +303,22 @@ def _arg_text(value: Any) -> str:
 
 def raise_located(err: XacroError, pos: Pos | None, frame: Frame | None) -> None:
     raise err.located(pos, frame)
+
+
+class FileGuard:
+    """In untrusted mode: reads only below the input's folder, the --package folders and --allow-dir."""
+
+    def __init__(self, options: Options, input_path: str | None, packages: Mapping[str, str]) -> None:
+        roots = [os.path.dirname(os.path.realpath(input_path))] if input_path else []
+        roots += [os.path.realpath(p) for p in packages.values()]
+        roots += [os.path.realpath(p) for p in options.allow_dirs]
+        self.roots = roots
+
+    def allows(self, path: str) -> bool:
+        real = os.path.realpath(path)   # symlinks resolved: a link cannot lead outside
+        return any(real == root or real.startswith(root.rstrip(os.sep) + os.sep) for root in self.roots)
+
+    def check(self, path: str, shown: str) -> None:
+        if not self.allows(path):
+            fail(f"reading '{shown}' is not allowed in untrusted mode: it is outside the allowed folders",
+                 hint="allowed: " + (", ".join(self.roots) or "none") + "; add one with --allow-dir DIR")

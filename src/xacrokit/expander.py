@@ -15,7 +15,7 @@ from typing import Any, Callable
 from .context import Context
 from .dom import COMMENT, ELEMENT, MARKER, TEXT, Comment, Document, Element, Text
 from .errors import XacroError, did_you_mean, fail
-from .locate import attribute_position, text_position
+from .locate import attribute_name_position, attribute_position, text_position
 from .macros import Macro
 from .source import Frame, Pos
 from .symbols import Scope, boolean, literal
@@ -160,13 +160,14 @@ class Expander:
         ctx = self.ctx
         name = self.evaluate(node, "name", name, table)
         if not is_valid_name(name):
-            fail(f"Property names must be valid python identifiers: {name}",
+            fail(f"Property names must be valid python identifiers: {name}", self.at(node, "name"),
                  hint="use letters, digits and underscores, not starting with a digit or a keyword")
         if name.startswith("__"):
-            fail(f"Property names must not start with double underscore:{name}")
+            fail(f"Property names must not start with double underscore:{name}", self.at(node, "name"))
         removing = self.condition(node, "remove", remove or "false", table, remove)
         if (value is not None) + (default is not None) + bool(removing) > 1:
-            fail(f"Property attributes default, value, and remove are mutually exclusive: {name}")
+            fail(f"Property attributes default, value, and remove are mutually exclusive: {name}",
+                 node.pos, hint="give a property one of value=, default= or remove=")
         if removing and name in table:
             table.remove(name)
             return
@@ -208,10 +209,11 @@ class Expander:
         ctx.here = node.pos
         name, params = self.attributes(node, ["name"], ["params"])
         if name == "call":
-            fail("Invalid use of macro name 'call'", node.pos, stack=ctx.frame)
+            fail("Invalid use of macro name 'call'", self.at(node, "name"), stack=ctx.frame,
+                 hint="'call' is reserved for <xacro:call macro=\"NAME\"/>; choose another name")
         if "." in name:
             fail(f"macro names must not contain '.' (reserved for namespaces): {name}",
-                 node.pos, stack=ctx.frame)
+                 self.at(node, "name"), stack=ctx.frame)
         if name.startswith(XACRO):
             ctx.warn(f"macro names must not contain prefix 'xacro:': {name}", node.pos)
             name = name[len(XACRO):]
@@ -240,10 +242,10 @@ class Expander:
         (raw,) = self.attributes(node, ["xacro:name"], [], check=False)
         name = self.evaluate(node, "xacro:name", raw, symbols)
         if not name:
-            fail("xacro:element: empty name", node.pos, stack=ctx.frame)
+            fail("xacro:element: empty name", self.at(node, "xacro:name"), stack=ctx.frame)
         if not isinstance(name, str):
             fail(f"xacro:element: the name must be text, not {type(name).__name__} ({name!r})",
-                 node.pos, stack=ctx.frame)
+                 self.at(node, "xacro:name"), stack=ctx.frame)
         attrs = {k: v for k, v in node.attrs.items() if k != "xacro:name"}
         renamed = Element(name, attrs, node.children, node.pos)
         self.dispatch(renamed, container, macros, symbols, has_next)
@@ -256,7 +258,7 @@ class Expander:
         name = self.evaluate(node, "name", raw_name, symbols)
         value = self.evaluate(node, "value", raw_value, symbols)
         if not name:
-            fail("xacro:attribute: empty name", node.pos, stack=ctx.frame)
+            fail("xacro:attribute: empty name", self.at(node, "name"), stack=ctx.frame)
         # minidom writes a falsy non-text value as nothing and crashes on any other non-text
         # value; we write the latter as its str.
         container.attrs[str(name)] = value if isinstance(value, str) else (str(value) if value else "")
@@ -286,7 +288,7 @@ class Expander:
             block, content_only = symbols["*" + name], False
         else:
             blocks = sorted(k.lstrip("*") for k in symbols.names() if k.startswith("*"))
-            fail(f'Undefined block "{name}"', node.pos, stack=ctx.frame,
+            fail(f'Undefined block "{name}"', self.at(node, "name"), stack=ctx.frame,
                  hint=did_you_mean(name, blocks) or
                  ("declare it as *NAME or **NAME in the macro's params" if not blocks else
                   "blocks here: " + ", ".join(blocks)))
@@ -327,8 +329,12 @@ class Expander:
                 except OSError as exc:
                     if is_optional:
                         continue
-                    fail(f"{exc.strerror}: {filename}", node.pos, stack=outer,
+                    fail(f"{exc.strerror}: {filename}", self.at(node, "filename"), stack=outer,
                          hint="the filename is taken relative to the including file")
+                except XacroError as err:
+                    if err.pos is None:
+                        err.pos, err.frame = self.at(node, "filename"), outer
+                    raise
                 root = self.eval_element(document.root, ns_macros, ns_symbols)
             finally:
                 ctx.filestack.pop()
@@ -345,6 +351,10 @@ class Expander:
         pattern = ctx.abs_filename(str(self.evaluate(node, "filename", spec, symbols)))
         if _GLOB.search(pattern):
             names = sorted(glob.glob(pattern))
+            if ctx.guard is not None and not all(ctx.guard.allows(ctx.open_path(n)) for n in names):
+                fail(f"the include pattern '{pattern}' matches files outside the allowed folders "
+                     "(untrusted mode)", self.at(node, "filename"), stack=ctx.frame,
+                     hint="add the folder with --allow-dir DIR if it is meant")
             if not names:
                 ctx.warn(f'Include tag\'s filename spec "{pattern}" matched no files.', node.pos)
         else:
@@ -359,7 +369,7 @@ class Expander:
         real = [os.path.realpath(ctx.open_path(f)) for f in chain]
         if target in real:
             cycle = chain[real.index(target):] + [filename]
-            fail(f"file includes itself: {' -> '.join(cycle)}", node.pos, stack=ctx.frame,
+            fail(f"file includes itself: {' -> '.join(cycle)}", self.at(node, "filename"), stack=ctx.frame,
                  hint="remove the include, or guard it so it is not included again")
 
     def dynamic_call(self, node: Element, container: Element, macros: Scope, symbols: Scope,
@@ -368,7 +378,7 @@ class Expander:
         ctx.here = node.pos
         (raw,) = self.attributes(node, ["macro"], [], check=False)
         if not raw:
-            fail("xacro:call is missing the 'macro' attribute", node.pos, stack=ctx.frame)
+            fail("xacro:call is missing the 'macro' attribute", self.at(node, "macro"), stack=ctx.frame)
         name = str(self.evaluate(node, "macro", raw, symbols))
         attrs = {k: v for k, v in node.attrs.items() if k != "macro"}
         renamed = Element(XACRO + name, attrs, node.children, node.pos)
@@ -385,7 +395,7 @@ class Expander:
         found = resolve_macro(name, macros, symbols)
         if found is None:
             known = sorted(k for k, v in _visible_macros(macros))
-            fail(f"unknown macro name: {node.tag}", node.pos, stack=ctx.frame,
+            fail(f"unknown macro name: {node.tag}", self.tag_at(node), stack=ctx.frame,
                  hint=did_you_mean(name, known))
         scoped_macros, scoped_symbols, macro = found
         frame = Frame("macro", name, node.pos, macro.pos, ctx.frame)
@@ -398,7 +408,7 @@ class Expander:
         params = list(macro.params)
         for attr, value in node.attrs.items():
             if attr not in params:
-                fail(f'Invalid parameter "{attr}"', node.pos, stack=ctx.frame,
+                fail(f'Invalid parameter "{attr}"', self.name_at(node, attr), stack=ctx.frame,
                      hint=_param_hint(macro, attr))
             params.remove(attr)
             local_symbols.define(attr, self.evaluate(node, attr, value, symbols), lazy=False)
@@ -410,7 +420,7 @@ class Expander:
         for param in list(params):
             if param[0] == "*":
                 if used >= len(blocks):
-                    fail("Not enough blocks", node.pos, stack=frame,
+                    fail("Not enough blocks", self.tag_at(node), stack=frame,
                          hint=f"macro '{name}' takes {sum(p[0] == '*' for p in macro.params)} "
                               f"block(s): {macro.signature()}")
                 params.remove(param)
@@ -431,7 +441,7 @@ class Expander:
                 local_symbols.define(param, value, lazy=False)
                 params.remove(param)
         if params:
-            fail(f"Undefined parameters [{','.join(params)}]", node.pos, stack=frame,
+            fail(f"Undefined parameters [{','.join(params)}]", self.tag_at(node), stack=frame,
                  hint=f"macro '{name}' is declared with params=\"{macro.signature()}\"; pass "
                       + " ".join(f'{p}="..."' for p in params))
         outer = ctx.frame
@@ -492,6 +502,28 @@ class Expander:
             return boolean(value, written)
         except XacroError as err:
             raise self._locate(err, node, attribute)
+
+    @staticmethod
+    def at(node: Element, attribute: str) -> Pos | None:
+        """The position of an attribute's value (the element's when it is not written there)."""
+        return attribute_position(node, attribute) if attribute in node.attrs else node.pos
+
+    @staticmethod
+    def name_at(node: Element, attribute: str) -> Pos | None:
+        """The position of an attribute's name."""
+        pos = node.pos
+        if pos is None or pos.file is None:
+            return pos
+        found = attribute_name_position(pos.file, pos, attribute)
+        return found or pos
+
+    @staticmethod
+    def tag_at(node: Element) -> Pos | None:
+        """The position of an element's tag name (after the '<')."""
+        pos = node.pos
+        if pos is None:
+            return None
+        return Pos(pos.file, pos.line, pos.col + 1, pos.col + len(node.tag))
 
     def evaluate(self, node: Element, attribute: str, text: str, symbols: Scope) -> Any:
         """Evaluate one attribute's text; an error is located at that attribute."""

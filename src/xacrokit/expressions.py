@@ -1,19 +1,18 @@
-"""The expression compiler and sandbox: every `${}` and `$(eval)` goes through `compile_expression`.
+"""The expression compiler: every `${}`, `$(eval)` and YAML unit expression goes through here.
 
-Expressions are parsed with `ast`, every node at every depth is checked against an explicit
-list of allowed node types, and names or attributes starting with `_` are refused. Attribute
-access, calls and the operators that can allocate without bound (`**`, `*`, `<<`) are rewritten
-into calls of the choke-point functions of a `Policy`, which decide what may be touched.
+Expressions are parsed with `ast`; every node at every depth is checked against an explicit list
+of allowed node types; names starting with `__` and attributes starting with `_` are refused.
+Attribute loads, calls, the operators that can allocate without bound, f-string formatting and
+every comprehension step are rewritten into calls of the sandbox's choke-point functions
+(sandbox.Policy), passed in as the parameters of a lambda so user code can neither name nor
+shadow them.
 """
 
 from __future__ import annotations
 
 import ast
-import math
-import string
 import types
 from functools import lru_cache
-from typing import Any, Callable
 
 ALLOWED_NODES: frozenset[type] = frozenset({
     ast.Expression, ast.BoolOp, ast.BinOp, ast.UnaryOp, ast.Lambda, ast.IfExp, ast.Dict, ast.Set,
@@ -26,10 +25,11 @@ ALLOWED_NODES: frozenset[type] = frozenset({
     ast.arguments, ast.arg, ast.keyword, ast.NamedExpr,
 })
 
-# The names the rewritten code calls; they are the lambda's parameters, so user code can
-# neither see nor shadow them (user names may not start with '_').
-_ATTR, _CALL, _BINOP, _STORE = "_xk_attr", "_xk_call", "_xk_binop", "_xk_store"
-_GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<"}
+# The names the rewritten code calls: the parameters of the lambda every guarded expression is
+# compiled into, in this order (sandbox.Policy passes its functions in the same order).
+HELPERS = ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format")
+_ATTR, _CALL, _BINOP, _STORE, _TICK, _FORMAT = HELPERS
+_GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<", ast.Add: "+", ast.Mod: "%"}
 
 
 class ExpressionError(Exception):
@@ -42,10 +42,6 @@ class ExpressionError(Exception):
         self.offset = offset      # 0-based offset inside the expression text as written
         self.length = length
         self.hint = hint
-
-
-class SandboxError(Exception):
-    """An operation refused while an expression runs (the message names what and why)."""
 
 
 class Compiled:
@@ -85,7 +81,7 @@ def compile_expression(source: str) -> Compiled:
     if not rewriter.guarded:
         return Compiled(text, compile(ast.fix_missing_locations(ast.Expression(body)),
                                       "<expression>", "eval"), False)
-    params = [ast.arg(arg=name) for name in (_ATTR, _CALL, _BINOP, _STORE)]
+    params = [ast.arg(arg=name) for name in HELPERS]
     wrapper = ast.Expression(ast.Lambda(
         args=ast.arguments(posonlyargs=[], args=params, kwonlyargs=[], kw_defaults=[], defaults=[]),
         body=body))
@@ -168,181 +164,16 @@ class _Rewriter(ast.NodeTransformer):
             ast.Call(func=self._helper(_BINOP), args=[ast.Constant(symbol), left, right],
                      keywords=[]), node)
 
+    def visit_comprehension(self, node: ast.comprehension) -> ast.AST:
+        # Every step of every comprehension is counted, so nested loops cannot run unbounded.
+        self.generic_visit(node)
+        node.ifs.insert(0, ast.Call(func=self._helper(_TICK), args=[], keywords=[]))
+        return node
 
-# -- the runtime policy --------------------------------------------------------------------------
-
-SAFE_VALUE_TYPES: tuple[type, ...] = (str, int, float, bool, complex, list, tuple, dict, set,
-                                      frozenset, range, slice, bytes, type(None))
-SAFE_TYPE_IDS: frozenset[int] = frozenset(id(t) for t in SAFE_VALUE_TYPES)
-REFUSED_ATTRIBUTES = frozenset({"mro", "format", "format_map"})
-
-
-class Limits:
-    """Bounds on what one expression may allocate (issue: safe by default)."""
-
-    __slots__ = ("max_int_bits", "max_string", "max_collection")
-
-    def __init__(self, max_int_bits: int = 1 << 16, max_string: int = 10_000_000,
-                 max_collection: int = 10_000_000) -> None:
-        self.max_int_bits = max_int_bits
-        self.max_string = max_string
-        self.max_collection = max_collection
-
-
-class Policy:
-    """The single choke point for attribute access, calls and big operators in expressions.
-
-    `attribute_hooks` lets trusted namespaces (xacro's, YAML wrappers) decide their own
-    attribute access; everything else must be a plain data value or a safe builtin type.
-    """
-
-    def __init__(self, limits: Limits | None = None,
-                 namespace_types: tuple[type, ...] = (),
-                 callables: frozenset[int] | None = None) -> None:
-        self.limits = limits or Limits()
-        self.namespace_types = namespace_types
-        self.allowed_callables = callables or frozenset()
-        self.formatter = _SandboxFormatter(self)
-        self.helpers = (self.getattr, self.call, self.binop, _no_store)
-
-    def evaluate(self, compiled: Compiled, scope: dict) -> Any:
-        if not compiled.guarded:
-            return eval(compiled.code, scope)
-        helpers = self.helpers
-        if compiled.stores:
-            def store(name: str, value: Any) -> Any:
-                scope[name] = value
-                return value
-            helpers = (self.getattr, self.call, self.binop, store)
-        return types.FunctionType(compiled.code, scope)(*helpers)
-
-    # attribute access --------------------------------------------------------------------
-
-    def getattr(self, obj: Any, name: str) -> Any:
-        if name.startswith("_"):
-            raise SandboxError(f"access to attribute '{name}' is not allowed")
-        if isinstance(obj, self.namespace_types):
-            return obj.xacro_attribute(name)
-        if name in REFUSED_ATTRIBUTES:
-            if isinstance(obj, str) or obj is str:
-                return self._format_method(obj, name)
-            raise SandboxError(f"access to attribute '{name}' is not allowed")
-        if _is_data(obj) or id(obj) in SAFE_TYPE_IDS:
-            return getattr(obj, name)
-        raise SandboxError(f"access to attributes of {type(obj).__name__} objects is not allowed")
-
-    def _format_method(self, obj: Any, name: str) -> Callable[..., str]:
-        formatter = self.formatter
-        if obj is str:
-            if name == "format":
-                method = lambda fmt, *args, **kwargs: formatter.vformat(fmt, args, kwargs)  # noqa: E731
-            else:
-                method = lambda fmt, mapping: formatter.vformat(fmt, (), mapping)  # noqa: E731
-        elif name == "format":
-            method = lambda *args, **kwargs: formatter.vformat(obj, args, kwargs)  # noqa: E731
-        else:
-            method = lambda mapping: formatter.vformat(obj, (), mapping)  # noqa: E731
-        return trusted(method)
-
-    # calls -------------------------------------------------------------------------------
-
-    def call(self, func: Any, *args: Any, **kwargs: Any) -> Any:
-        if not self._may_call(func):
-            raise SandboxError(f"calling {_callable_name(func)} is not allowed")
-        if func is type and len(args) != 1:
-            raise SandboxError("type() may only be called with one argument")
-        if func is vars:
-            raise SandboxError("vars() is not allowed")
-        result = func(*args, **kwargs)
-        if type(result) is str and len(result) > self.limits.max_string:
-            raise SandboxError(f"string of {len(result)} characters exceeds the limit of "
-                               f"{self.limits.max_string} (--max-string-length)")
-        return result
-
-    def _may_call(self, func: Any) -> bool:
-        if id(func) in self.allowed_callables or id(func) in SAFE_TYPE_IDS:
-            return True
-        kind = type(func)
-        if kind is types.FunctionType:
-            # Functions made by sandboxed code (their globals are a scope) or marked as ours.
-            return type(func.__globals__) is not dict or getattr(func, "xacro_callable", False)
-        if kind is types.BuiltinMethodType:
-            owner = func.__self__
-            return (owner is math or _is_data(owner) or id(owner) in SAFE_TYPE_IDS
-                    or isinstance(owner, self.namespace_types))
-        if kind is types.MethodDescriptorType or kind is types.ClassMethodDescriptorType:
-            return id(getattr(func, "__objclass__", None)) in SAFE_TYPE_IDS
-        if kind is types.MethodType:
-            return getattr(func.__func__, "xacro_callable", False)
-        return getattr(func, "xacro_callable", False) is True
-
-    # operators ---------------------------------------------------------------------------
-
-    def binop(self, op: str, left: Any, right: Any) -> Any:
-        limits = self.limits
-        if op == "**":
-            if type(left) in (int, bool) and type(right) in (int, bool) and right > 0 and left not in (0, 1, -1):
-                if abs(left).bit_length() * right > limits.max_int_bits:
-                    raise SandboxError(f"{left!r} ** {right!r} exceeds the integer size limit of "
-                                       f"{limits.max_int_bits} bits (--max-int-bits)")
-            return left ** right
-        if op == "<<":
-            if type(left) in (int, bool) and type(right) in (int, bool) and left:
-                if abs(left).bit_length() + right > limits.max_int_bits:
-                    raise SandboxError(f"{left!r} << {right!r} exceeds the integer size limit of "
-                                       f"{limits.max_int_bits} bits (--max-int-bits)")
-            return left << right
-        # '*': repetition of sequences, and big-integer products
-        count, seq = (right, left) if type(right) in (int, bool) else (left, right)
-        if type(count) in (int, bool) and isinstance(seq, (str, bytes, list, tuple)):
-            size = len(seq) * count
-            bound = limits.max_string if isinstance(seq, (str, bytes)) else limits.max_collection
-            if size > bound:
-                raise SandboxError(f"repeating a sequence {count!r} times gives {size} items, over "
-                                   f"the limit of {bound} (--max-string-length)")
-        elif type(left) is int and type(right) is int:
-            if left.bit_length() + right.bit_length() > limits.max_int_bits:
-                raise SandboxError(f"the product exceeds the integer size limit of "
-                                   f"{limits.max_int_bits} bits (--max-int-bits)")
-        return left * right
-
-
-def _no_store(name: str, value: Any) -> Any:   # pragma: no cover - never reached
-    raise SandboxError("assignment is not available here")
-
-
-def _is_data(obj: Any) -> bool:
-    return type(obj) in SAFE_VALUE_TYPES
-
-
-def trusted(func: Callable[..., Any]) -> Callable[..., Any]:
-    """Mark one of our own functions as callable from expressions."""
-    if isinstance(func, types.MethodType):
-        method = func
-        func = lambda *args, **kwargs: method(*args, **kwargs)  # noqa: E731
-    func.xacro_callable = True   # type: ignore[attr-defined]
-    return func
-
-
-def _callable_name(func: Any) -> str:
-    name = getattr(func, "__qualname__", None) or getattr(func, "__name__", None)
-    return f"'{name}'" if isinstance(name, str) else f"a {type(func).__name__} object"
-
-
-class _SandboxFormatter(string.Formatter):
-    """str.format without attribute traversal outside the sandbox's rules."""
-
-    def __init__(self, policy: Policy) -> None:
-        self.policy = policy
-
-    def get_field(self, field_name: str, args: Any, kwargs: Any) -> Any:
-        first, rest = _formatter_field_name_split(field_name)
-        obj = self.get_value(first, args, kwargs)
-        for is_attr, key in rest:
-            obj = self.policy.getattr(obj, key) if is_attr else obj[key]
-        return obj, first
-
-
-def _formatter_field_name_split(field_name: str) -> tuple[Any, Any]:
-    import _string   # the C helper string.Formatter itself uses
-    return _string.formatter_field_name_split(field_name)
+    def visit_FormattedValue(self, node: ast.FormattedValue) -> ast.AST:
+        # f"{x:{width}}": the width is checked before anything is allocated.
+        self.generic_visit(node)
+        spec = node.format_spec if node.format_spec is not None else ast.Constant("")
+        call = ast.Call(func=self._helper(_FORMAT),
+                        args=[node.value, ast.Constant(node.conversion), spec], keywords=[])
+        return ast.copy_location(ast.FormattedValue(value=call, conversion=-1, format_spec=None), node)

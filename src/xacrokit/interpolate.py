@@ -5,7 +5,8 @@ from __future__ import annotations
 from typing import Any
 
 from .errors import XacroError, did_you_mean
-from .expressions import ExpressionError, SandboxError, compile_expression
+from .expressions import ExpressionError, compile_expression
+from .sandbox import SandboxError
 from .lexer import ESCAPE, EXPR, EXTENSION, INVALID, TEXT, Token, lex
 from .substitution import substitute
 
@@ -78,7 +79,8 @@ def _eval_expression(token: Token, scope: Any, ctx: Any) -> Any:
         return ctx.policy.evaluate(compiled, scope)
     except XacroError as err:
         _mark(err, token)
-        err.notes.append(f"when evaluating expression '{token.value}'")
+        if not any(note.startswith("when evaluating expression") for note in err.notes):
+            err.notes.append(f"when evaluating expression '{token.value}'")
         raise
     except NameError as exc:
         raise _name_error(exc, token, scope) from None

@@ -51,6 +51,16 @@ def attribute_value_span(source: SourceFile, element_pos: Pos, name: str) -> tup
     return value_start, value_end if value_end >= 0 else end
 
 
+def attribute_name_position(source: SourceFile, element_pos: Pos, name: str) -> Pos | None:
+    """Where the name of attribute `name` is written in the start tag at `element_pos`."""
+    start = source.offset(element_pos.line, element_pos.col)
+    end = tag_end(source.text, start)
+    found = re.compile(r"\s(" + re.escape(name) + r")\s*=").search(source.text, start, end)
+    if not found:
+        return None
+    return _span(source, found.start(1), found.end(1) - 1)
+
+
 def attribute_position(node: Any, attribute: str | None,
                        span: tuple[int, int | None] | None = None) -> Pos | None:
     """Where attribute `attribute` of element `node` is; with `span`, that part of its value.

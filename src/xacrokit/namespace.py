@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import builtins
-import math
 import re
 from typing import Any, Callable, Protocol
 
 from .errors import fail
-from .expressions import SandboxError, trusted
+from .sandbox import SandboxError, checked_math, trusted
 from .yamlio import YamlDict
 
 # Exposed directly for years by xacro, and also inside `python.`.
@@ -42,6 +41,7 @@ class Host(Protocol):
     max_collection: int
 
     def warn(self, message: str) -> None: ...
+    def arg_value(self, name: str) -> str: ...
     def user_message(self, severity: str, parts: tuple[Any, ...], location: bool) -> None: ...
     def print_location(self) -> None: ...
     def load_yaml(self, filename: str) -> Any: ...
@@ -81,7 +81,7 @@ def build_globals(host: Host) -> dict[str, Any]:
     symbols["range"] = deprecated(checked_range, "range", "python")
     symbols["python"] = python
 
-    math_names = {k: v for k, v in math.__dict__.items() if not k.startswith("_")}
+    math_names = checked_math()
     symbols["math"] = Namespace(math_names)
     symbols.update(math_names)
 
@@ -101,7 +101,7 @@ def build_globals(host: Host) -> dict[str, Any]:
         fail(" ".join(map(str, args)))
 
     def arg(name: str) -> str:
-        return host.args[name]
+        return host.arg_value(name)
 
     xacro = Namespace(
         load_yaml=trusted(host.load_yaml), abs_filename=trusted(host.abs_filename), dotify=YamlDict,

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any, Protocol
 
 from .errors import fail
-from .expressions import ExpressionError, Policy, SandboxError, compile_expression, trusted
+from .expressions import ExpressionError, compile_expression
+from .sandbox import Policy, SandboxError, checked_math, trusted
 
 VALID_COMMANDS = ["find", "env", "optenv", "dirname", "arg"]
 _FIRST_PASS = ("env", "optenv", "dirname", "arg", "find")
@@ -20,7 +20,8 @@ class Host(Protocol):
     args: dict[str, str]
 
     def arg_value(self, name: str) -> str: ...
-    def getenv(self, name: str) -> str | None: ...
+    def note_arg(self, name: str) -> None: ...
+    def getenv(self, name: str, required: bool = False) -> str | None: ...
     def find_package(self, name: str) -> str: ...
     def current_dirname(self) -> str: ...
     def cwd(self) -> str: ...
@@ -64,7 +65,7 @@ def _arg(host: Host, text: str, args: list[str]) -> str:
 def _env(host: Host, text: str, args: list[str]) -> str:
     if len(args) != 1:
         fail(f"$(env var) command only accepts one argument [{text}]")
-    value = host.getenv(args[0])
+    value = host.getenv(args[0], required=True)
     if value is None:
         fail(f"environment variable '{args[0]}' is not set",
              hint=f"set {args[0]} or use $(optenv {args[0]} DEFAULT)")
@@ -138,18 +139,20 @@ def auto_value(value: str) -> Any:
 class _EvalNames(dict):
     """Names for `$(eval)`: its functions first, then the args by bare name."""
 
-    __slots__ = ("args",)
+    __slots__ = ("host",)
 
-    def __init__(self, functions: dict[str, Any], args: dict[str, str]) -> None:
+    def __init__(self, functions: dict[str, Any], host: Host) -> None:
         dict.__init__(self, functions)
         dict.__setitem__(self, "__builtins__", {})
-        self.args = args
+        self.host = host
 
     def __getitem__(self, key: str) -> Any:
         try:
             return dict.__getitem__(self, key)
         except KeyError:
-            return auto_value(self.args[key])
+            value = self.host.args[key]   # a KeyError here is Python's NameError for the name
+            self.host.note_arg(key)
+            return auto_value(value)
 
 
 def evaluate(expression: str, host: Host) -> str:
@@ -160,7 +163,7 @@ def evaluate(expression: str, host: Host) -> str:
         compiled = compile_expression(expression)
     except ExpressionError as exc:
         fail(f"{exc.message} in $(eval {expression})")
-    names = _EvalNames(eval_functions(host), host.args)
+    names = _EvalNames(eval_functions(host), host)
     try:
         return str(host.policy.evaluate(compiled, names))
     except SandboxError as exc:
@@ -173,7 +176,7 @@ def evaluate(expression: str, host: Host) -> str:
 
 
 def eval_functions(host: Host) -> dict[str, Any]:
-    functions: dict[str, Any] = {k: v for k, v in math.__dict__.items() if not k.startswith("_")}
+    functions: dict[str, Any] = checked_math()
     functions.update(host.eval_builtins())
     functions.update({
         "true": True, "false": False, "True": True, "False": False,

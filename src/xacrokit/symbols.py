@@ -39,7 +39,12 @@ class Host:
     def warn(self, message: str) -> None:   # pragma: no cover - interface
         raise NotImplementedError
 
-    def trace(self, scope: Scope, action: str, key: str, value: Any) -> None:   # pragma: no cover
+    watching: bool = False   # True when uses and definitions are reported (tracing, lint)
+
+    def on_use(self, scope: Scope, key: str, value: Any) -> None:   # pragma: no cover
+        raise NotImplementedError
+
+    def on_define(self, scope: Scope, key: str, value: Any, where: Any) -> None:   # pragma: no cover
         raise NotImplementedError
 
 
@@ -82,8 +87,8 @@ class Scope(dict):
             if value is not _MISSING:
                 if type(value) is Unevaluated:
                     return scope._resolve(key, value)
-                if scope.host is not None and scope.host.tracing:
-                    scope.host.trace(scope, "use", key, value)
+                if scope.host is not None and scope.host.watching:
+                    scope.host.on_use(scope, key, value)
                 return value
             scope = scope.parent
             if type(scope) is not Scope:
@@ -134,13 +139,15 @@ class Scope(dict):
                 err.pos = lazy.position(err.span)
                 err.notes.append(f"while evaluating property '{key}'")
                 err.via_property = True
+            elif err.via_property:
+                err.notes.append(f"while evaluating property '{key}'")
             raise
         finally:
             self.resolving.remove(key)
             host.property_depth -= 1
         dict.__setitem__(self, key, value)
-        if self.host.tracing:
-            self.host.trace(self, "use", key, value)
+        if host.watching:
+            host.on_use(self, key, value)
         return value
 
     # -- definition -----------------------------------------------------------------------
@@ -153,8 +160,8 @@ class Scope(dict):
         if lazy and isinstance(value, str):
             value = Unevaluated(value, where)
         dict.__setitem__(self, key, value)
-        if self.host is not None and self.host.tracing:
-            self.host.trace(self, "set", key, value.text if type(value) is Unevaluated else value)
+        if self.host is not None and self.host.watching:
+            self.host.on_define(self, key, value, where)
 
     def __setitem__(self, key: str, value: Any) -> None:
         self.define(key, value, lazy=True)

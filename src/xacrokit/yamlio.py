@@ -76,5 +76,33 @@ def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
     return Loader
 
 
-def load(text: str, loader: type) -> Any:
-    return wrap(yaml.load(text, Loader=loader))
+def load(text: str, loader: type, max_items: int) -> Any:
+    data = yaml.load(text, Loader=loader)
+    size = expanded_size(data, max_items)
+    if size > max_items:
+        raise ValueError(f"the YAML data expands to more than {max_items} items "
+                         "(through aliases) (--max-collection)")
+    return wrap(data)
+
+
+def expanded_size(data: Any, limit: int) -> int:
+    """How many items `data` has when every alias is expanded (stops counting past `limit`)."""
+    memo: dict[int, int] = {}
+
+    def size(item: Any) -> int:
+        if not isinstance(item, (list, dict)):
+            return 1
+        key = id(item)
+        if key in memo:
+            return memo[key]
+        memo[key] = limit + 1   # a cycle counts as too big
+        values = item.values() if isinstance(item, dict) else item
+        total = 1
+        for value in values:
+            total += size(value)
+            if total > limit:
+                break
+        memo[key] = total
+        return total
+
+    return size(data)
