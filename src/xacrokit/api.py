@@ -34,7 +34,7 @@ class Result:
     def text(self) -> str:
         if self._text is None:
             try:
-                self._text = serialize(self.document)
+                self._text = serialize(self.document, limit=self.context.options.max_output_bytes)
             except SerializeError as exc:
                 fail(str(exc))
         return self._text

@@ -40,18 +40,23 @@ def escape(data: str) -> str:
     return data
 
 
-def serialize(document: Document, indent: str = "  ", newl: str = "\n") -> str:
-    """The whole document: `toprettyxml(indent='  ')` of the reference's result."""
+def serialize(document: Document, indent: str = "  ", newl: str = "\n",
+              limit: int | None = None) -> str:
+    """The whole document: `toprettyxml(indent='  ')` of the reference's result.
+
+    With `limit`, stops with SerializeError as soon as the text would be longer.
+    """
     out: list[str] = [f'<?xml version="1.0" ?>{newl}']
     for node in document.children:
-        write_node(node, out, "", indent, newl)
+        write_node(node, out, "", indent, newl, limit)
     return "".join(out)
 
 
-def write_node(node: object, out: list[str], indent: str, addindent: str, newl: str) -> None:
+def write_node(node: object, out: list[str], indent: str, addindent: str, newl: str,
+               limit: int | None = None) -> None:
     kind = node.kind   # type: ignore[attr-defined]
     if kind == ELEMENT:
-        _write_element(node, out, indent, addindent, newl)   # type: ignore[arg-type]
+        _write_element(node, out, indent, addindent, newl, limit)   # type: ignore[arg-type]
     elif kind == TEXT or kind == MARKER:
         out.append(escape(f"{indent}{node.data}{newl}"))   # type: ignore[attr-defined]
     elif kind == COMMENT:
@@ -70,30 +75,40 @@ def write_node(node: object, out: list[str], indent: str, addindent: str, newl: 
         _write_doctype(node, out, newl)
 
 
-def _write_element(root: Element, out: list[str], indent: str, addindent: str, newl: str) -> None:
+def _write_element(root: Element, out: list[str], indent: str, addindent: str, newl: str,
+                   limit: int | None = None) -> None:
     """Write an element and its subtree (iteratively, so any depth works)."""
     append = out.append
     # A stack of (children iterator, indent of the children, closing text) for open elements.
     stack: list[tuple] = []
     element, level = root, indent
+    size = 0
     while True:
         if element is not None:
             tag = element.tag
             attrs = element.attrs
             if attrs:
-                append(level + "<" + tag + "".join(
-                    f' {name}="{escape(attrs[name])}"' for name in sorted(attrs)))
+                start = level + "<" + tag + "".join(
+                    f' {name}="{escape(attrs[name])}"' for name in sorted(attrs))
             else:
-                append(f"{level}<{tag}")
+                start = f"{level}<{tag}"
+            append(start)
             children = element.children
             if not children:
                 append(f"/>{newl}")
             elif len(children) == 1 and (children[0].kind == TEXT or children[0].kind == MARKER):
-                append(f">{escape(children[0].data)}</{tag}>{newl}")
+                text = escape(children[0].data)
+                size += len(text)
+                append(f">{text}</{tag}>{newl}")
             else:
                 append(f">{newl}")
                 stack.append((iter(children), level + addindent, f"{level}</{tag}>{newl}"))
             element = None
+            if limit is not None:
+                size += len(start) + 2 * len(tag)
+                if size > limit:
+                    raise SerializeError(f"the output is larger than {limit} bytes "
+                                         "(--max-output-bytes)")
         if not stack:
             return
         children_iter, inner, closing = stack[-1]
@@ -105,7 +120,9 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
             if kind == TEXT or kind == MARKER:
                 data = child.data
                 if data and not data.isspace():
-                    append(escape(f"{inner}{data}{newl}"))
+                    text = escape(f"{inner}{data}{newl}")
+                    size += len(text)
+                    append(text)
             else:
                 write_node(child, out, inner, addindent, newl)
         else:
