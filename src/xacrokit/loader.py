@@ -14,6 +14,7 @@ from .dom import (CDATA, TEXT, CData, Comment, Doctype, Document, Element,
 from .errors import fail
 from .source import Frame, Pos, SourceFile
 
+_FIRST_BUFFER = 16 * 1024   # minidom reads files in chunks of this many characters
 XACRO_NS_HINT = 'declare the xacro namespace on the root element: xmlns:xacro="http://www.ros.org/wiki/xacro"'
 
 
@@ -44,7 +45,7 @@ def parse_source(source: SourceFile, stack: Frame | None = None) -> Document:
     if builder.root is None:
         fail("XML parsing error: no element found", Pos(source, 1, 1), stack=stack)
     doctype = builder.doctype
-    if doctype is not None and builder.has_subset:
+    if doctype is not None and builder.has_subset and _root_in_first_buffer(source, builder.root):
         doctype.internal_subset = _internal_subset(source.text)
     return Document(builder.top, builder.root, source)
 
@@ -179,6 +180,13 @@ class _Builder:
         return Pos(self.source, self.parser.CurrentLineNumber, self.parser.CurrentColumnNumber + 1)
 
 
+def _root_in_first_buffer(source: SourceFile, root: Element) -> bool:
+    """minidom keeps the internal subset only if the root's start tag is in its first 16 KiB read."""
+    from .locate import tag_end
+    start = source.offset(root.pos.line, root.pos.col) if root.pos else 0
+    return tag_end(source.text, start) < _FIRST_BUFFER
+
+
 class _SubsetDone(Exception):
     pass
 
@@ -206,7 +214,7 @@ def _internal_subset(text: str) -> str | None:
     parser.EndDoctypeDeclHandler = end_doctype
     parser.StartElementHandler = start
     try:
-        parser.Parse(text[:16 * 1024], True)
+        parser.Parse(text[:_FIRST_BUFFER], True)
     except (_SubsetDone, expat.ExpatError):
         pass
     return "".join(pieces).replace("\r\n", "\n").replace("\r", "\n")

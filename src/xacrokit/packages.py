@@ -57,6 +57,8 @@ class PackageResolver:
         searched: list[str] = []
         if name in self.explicit:
             return self.explicit[name]
+        if not _VALID_NAME.fullmatch(name):
+            raise InvalidPackageName(f"'{name}' is not a valid package name")
         searched.append("--package mappings" + (f" ({', '.join(sorted(self.explicit))})"
                                                  if self.explicit else " (none given)"))
         if self.use_environment:
@@ -69,8 +71,6 @@ class PackageResolver:
         found = self._workspace(name, searched)
         if found:
             return found
-        if not _VALID_NAME.fullmatch(name):
-            raise InvalidPackageName(f"'{name}' is not a valid package name")
         raise PackageNotFound(name, searched)
 
     def _ament(self, name: str, searched: list[str]) -> str | None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any, Protocol
 
-from .errors import fail
+from .errors import XacroError, fail
 from .expressions import ExpressionError, compile_expression
 from .sandbox import Policy, SandboxError, checked_math, trusted
 
@@ -168,6 +168,8 @@ def evaluate(expression: str, host: Host) -> str:
         return str(host.policy.evaluate(compiled, names))
     except SandboxError as exc:
         fail(f"{exc} in $(eval {expression})")
+    except XacroError:
+        raise
     except NameError as exc:
         fail(f"{exc} in $(eval {expression})",
              hint="bare names in $(eval) are args: declare it with <xacro:arg> or pass NAME:=VALUE")

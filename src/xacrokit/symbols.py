@@ -125,12 +125,11 @@ class Scope(dict):
                  first.position() if type(first) is Unevaluated else None, notes=notes,
                  hint='Consider disabling lazy evaluation via lazy_eval="false"')
         host = self.host
-        host.property_depth += 1
-        if host.property_depth > host.options.max_property_depth:
-            host.property_depth = 0
+        if host.property_depth >= host.options.max_property_depth:
             fail(f"properties refer to each other more than {host.options.max_property_depth} deep "
                  f"(evaluating '{key}')", lazy.position(),
                  hint="raise the limit with --max-property-depth N")
+        host.property_depth += 1
         self.resolving.append(key)
         try:
             value = literal(host.eval_text(lazy.text, self))

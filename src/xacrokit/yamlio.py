@@ -21,15 +21,17 @@ UNIT_TAGS: dict[str, float] = {
 class YamlDict(dict):
     """A YAML mapping whose keys can also be read as attributes (`arm.length`)."""
 
-    def __getattr__(self, key: str) -> Any:
-        if key.startswith("__"):
-            raise AttributeError(key)
+    def __getitem__(self, key: Any) -> Any:
         try:
             return wrap(dict.__getitem__(self, key))
         except KeyError:
+            # the reference raises this (an AttributeError) for d['missing'] too
             raise AttributeError(f"The yaml dictionary has no key '{key}'") from None
 
-    __getitem__ = __getattr__   # the reference raises the same error for d['missing']
+    def __getattr__(self, key: str) -> Any:
+        if key.startswith("__"):   # Python's own protocols (copy, pickle) must not see keys
+            raise AttributeError(key)
+        return self[key]
 
     def xacro_attribute(self, name: str) -> Any:
         """Attribute access from `${}`: dict methods first, as Python's lookup does, then keys."""

@@ -1,0 +1,512 @@
+"""Unit tests for xacrokit.symbols: literal typing, booleans and the Scope table."""
+
+from __future__ import annotations
+
+import math
+import re
+from typing import Any
+
+import pytest
+
+from xacrokit.dom import Element
+from xacrokit.errors import XacroError
+from xacrokit.source import Pos, SourceFile
+from xacrokit.symbols import Scope, Unevaluated, boolean, literal
+
+_REF = re.compile(r"\$\{(\w+)\}")
+
+
+class FakeOptions:
+    """The one option a scope reads."""
+
+    def __init__(self, max_property_depth: int) -> None:
+        self.max_property_depth = max_property_depth
+
+
+class FakeHost:
+    """A minimal Host: `${name}` references are looked up in the scope, everything else is text."""
+
+    def __init__(self, watching: bool = False, max_property_depth: int = 100) -> None:
+        self.watching = watching
+        self.options = FakeOptions(max_property_depth)
+        self.property_depth = 0
+        self.warnings: list[str] = []
+        self.uses: list[tuple[Scope, str, Any]] = []
+        self.definitions: list[tuple[Scope, str, Any, Any]] = []
+        self.evaluated: list[tuple[str, Scope]] = []
+
+    def eval_text(self, text: str, scope: Scope) -> Any:
+        self.evaluated.append((text, scope))
+        whole = _REF.fullmatch(text)
+        if whole:
+            return scope[whole.group(1)]
+        return _REF.sub(lambda m: str(scope[m.group(1)]), text)
+
+    def warn(self, message: str) -> None:
+        self.warnings.append(message)
+
+    def on_use(self, scope: Scope, key: str, value: Any) -> None:
+        self.uses.append((scope, key, value))
+
+    def on_define(self, scope: Scope, key: str, value: Any, where: Any) -> None:
+        self.definitions.append((scope, key, value, where))
+
+
+@pytest.fixture
+def host() -> FakeHost:
+    return FakeHost()
+
+
+@pytest.fixture
+def top(host: FakeHost) -> Scope:
+    """A document-level scope below a tiny globals dict."""
+    return Scope({"pi": math.pi, "len": len}, host)
+
+
+# -- literal() -------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("text, expected", [
+    ("12", 12),
+    ("-3", -3),
+    (" 12 ", 12),          # int() accepts surrounding whitespace
+    ("1.5", 1.5),
+    ("1e3", 1000.0),
+    (" 2.5\n", 2.5),
+    ("true", True),
+    ("True", True),
+    ("false", False),
+    ("False", False),
+])
+def test_literal_types_numbers_and_booleans(text: str, expected: Any) -> None:
+    """Numbers become int (preferred) or float; the four boolean spellings become bools."""
+    value = literal(text)
+    assert value == expected
+    assert type(value) is type(expected)
+
+
+@pytest.mark.parametrize("text", ["1_000", "1_0.5", "TRUE", "yes", "0x10", " true", "", "abc", "1 2"])
+def test_literal_keeps_other_text(text: str) -> None:
+    """Text with `_` (Python would read 1_000 as a number) and non-literals stay text."""
+    assert literal(text) == text
+    assert type(literal(text)) is str
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("'quoted'", "quoted"),
+    ("'12'", "12"),          # quotes keep it text
+    ("''", ""),
+    ("'a b'", "a b"),
+    ("'${x}'", "${x}"),
+])
+def test_literal_quoted_string_loses_quotes(text: str, expected: str) -> None:
+    """A value in single quotes is the text between them, untyped."""
+    assert literal(text) == expected
+    assert type(literal(text)) is str
+
+
+@pytest.mark.parametrize("text", ["'", "'abc", "abc'", '"x"'])
+def test_literal_unbalanced_or_double_quotes_kept(text: str) -> None:
+    """Only a pair of single quotes around the whole value is stripped."""
+    assert literal(text) == text
+
+
+@pytest.mark.parametrize("value", [3, 2.5, None, [1, 2], True])
+def test_literal_non_text_unchanged(value: Any) -> None:
+    """Values that are not text are returned as they are."""
+    assert literal(value) is value
+
+
+# -- boolean() -------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("value, expected", [
+    ("true", True), ("True", True), ("false", False), ("False", False),
+    ("1", True), ("0", False), ("2", True), (" 1 ", True), ("-1", True),
+    (1, True), (0, False), (1.0, True), (0.0, False), (True, True), (False, False),
+    ([], False), ([0], True), (None, False),
+])
+def test_boolean_valid_values(value: Any, expected: bool) -> None:
+    """Text must be a boolean spelling or an integer; any non-text value uses Python truth."""
+    assert boolean(value, "cond") is expected
+
+
+@pytest.mark.parametrize("value", ["1.0", "0.0", "TRUE", "yes", "", "on"])
+def test_boolean_invalid_text_is_an_error(value: str) -> None:
+    """'1.0' as text is not a boolean (int('1.0') fails), nor are other words."""
+    with pytest.raises(XacroError) as info:
+        boolean(value, "${cond}")
+    assert info.value.message == (f'Xacro conditional "${{cond}}" evaluated to "{value}", '
+                                  "which is not a boolean expression.")
+
+
+def test_boolean_unconvertible_non_text_is_an_error() -> None:
+    """A value whose truth cannot be computed is reported, not raised raw."""
+    class NoTruth:
+        def __bool__(self) -> bool:
+            raise ValueError("ambiguous")
+    with pytest.raises(XacroError, match="not a boolean expression"):
+        boolean(NoTruth(), "c")
+
+
+# -- Scope: lookup --------------------------------------------------------------------------
+
+def test_lookup_walks_parents_to_globals(top: Scope) -> None:
+    """A name is found in the scope itself, then its parents, then the globals dict."""
+    top.define("a", "1", lazy=False)
+    child = Scope(top)
+    grandchild = Scope(child)
+    child.define("b", "2", lazy=False)
+    assert grandchild["a"] == 1
+    assert grandchild["b"] == 2
+    assert grandchild["pi"] == math.pi
+
+
+def test_inner_definition_shadows_outer(top: Scope) -> None:
+    """The innermost definition of a name wins."""
+    top.define("a", "1", lazy=False)
+    child = Scope(top)
+    child.define("a", "2", lazy=False)
+    assert child["a"] == 2
+    assert top["a"] == 1
+
+
+def test_missing_name_raises_key_error(top: Scope) -> None:
+    """A name defined nowhere raises KeyError (eval turns that into NameError)."""
+    with pytest.raises(KeyError):
+        Scope(top)["nothing"]
+
+
+def test_lookup_and_get_defaults(top: Scope) -> None:
+    """lookup()/get() return the default for missing names, and walk parents otherwise."""
+    top.define("a", "1", lazy=False)
+    child = Scope(top)
+    assert child.lookup("nothing", "dflt") == "dflt"
+    assert child.get("nothing") is None
+    assert child.get("a") == 1
+
+
+def test_contains_walks_parents_and_globals(top: Scope) -> None:
+    """`in` sees own names, parents' names and globals."""
+    top.define("a", "1", lazy=False)
+    child = Scope(top)
+    assert "a" in child
+    assert "pi" in child
+    assert "nothing" not in child
+    assert not child.own("a")
+    assert top.own("a")
+
+
+def test_child_inherits_host_and_depth(top: Scope, host: FakeHost) -> None:
+    """A child scope uses its parent's host and root, one level deeper."""
+    child = Scope(top)
+    assert child.host is host
+    assert child.root is top.root
+    assert (top.depth, child.depth, Scope(child).depth) == (0, 1, 2)
+
+
+def test_scope_without_parent_has_empty_root() -> None:
+    """A parentless scope gets an empty globals dict."""
+    scope = Scope(host=FakeHost())
+    assert scope.root == {}
+    assert type(scope.parent) is dict
+
+
+def test_top_is_outermost_scope_below_globals(top: Scope) -> None:
+    """top() climbs to the scope whose parent is the globals dict."""
+    inner = Scope(Scope(Scope(top)))
+    assert inner.top() is top
+    assert top.top() is top
+
+
+def test_every_scope_owns_an_empty_builtins_entry(top: Scope) -> None:
+    """Each scope has its own `__builtins__` key holding an empty dict (no Python builtins)."""
+    child = Scope(top)
+    for scope in (top, child):
+        assert scope.own("__builtins__")
+        value = dict.__getitem__(scope, "__builtins__")
+        assert isinstance(value, dict) and value == {}
+
+
+def test_builtins_blocks_python_builtins_in_eval(top: Scope) -> None:
+    """Code evaluated with a scope as globals cannot reach Python's builtins."""
+    with pytest.raises(NameError):
+        eval("open", top)  # noqa: S307 - the point of the test
+    assert eval("len", top) is len  # noqa: S307 - globals (the parent chain) still visible
+
+
+def test_own_items_and_names_skip_builtins(top: Scope) -> None:
+    """own_items() and names() never show `__builtins__`; names() go innermost first."""
+    top.define("a", "1", lazy=False)
+    child = Scope(top)
+    child.define("b", "2", lazy=False)
+    child.define("a", "3", lazy=False)
+    assert child.own_items() == [("b", 2), ("a", 3)]
+    names = list(child.names())
+    assert names[:2] == ["b", "a"]
+    assert names.count("a") == 1
+    assert set(names) == {"a", "b", "pi", "len"}
+
+
+def test_empty_scope_is_truthy(top: Scope) -> None:
+    """A scope is truthy even without own names (it is passed around as an object)."""
+    assert bool(Scope(top)) is True
+
+
+def test_xacro_attribute_of_namespace_scope(top: Scope) -> None:
+    """Namespace scopes answer `ns.name`; a missing name is a NameError."""
+    ns = Scope(top, namespace=True)
+    ns.define("x", "4", lazy=False)
+    assert ns.xacro_attribute("x") == 4
+    with pytest.raises(NameError, match="name 'y' is not defined"):
+        ns.xacro_attribute("y")
+
+
+def test_xacro_attribute_of_plain_scope_refused(top: Scope) -> None:
+    """Ordinary (macro) scopes are opaque to attribute access."""
+    scope = Scope(top)
+    scope.define("x", "4", lazy=False)
+    with pytest.raises(AttributeError):
+        scope.xacro_attribute("x")
+
+
+# -- Scope: definition and lazy evaluation ---------------------------------------------------
+
+def test_define_types_literals_immediately(top: Scope, host: FakeHost) -> None:
+    """Literal values are typed at definition and never evaluated."""
+    top.define("n", "42", lazy=True)
+    top.define("q", "'42'", lazy=False)
+    assert dict.__getitem__(top, "n") == 42
+    assert top["n"] == 42
+    assert top["q"] == "42"
+    assert host.evaluated == []
+
+
+def test_lazy_text_is_kept_until_first_use(top: Scope, host: FakeHost) -> None:
+    """Lazy text is stored unevaluated, evaluated once on first use, then cached typed."""
+    top.define("a", "${b}", lazy=True)
+    assert isinstance(dict.__getitem__(top, "a"), Unevaluated)
+    top.define("b", "7", lazy=True)
+    assert top["a"] == 7
+    assert dict.__getitem__(top, "a") == 7
+    assert top["a"] == 7
+    assert [text for text, _ in host.evaluated] == ["${b}"]
+
+
+def test_lazy_result_is_literal_typed(top: Scope) -> None:
+    """The evaluated text of a lazy property is typed like a literal."""
+    top.define("a", "1", lazy=False)
+    top.define("b", "${a}.5", lazy=True)
+    assert top["b"] == 1.5
+
+
+def test_non_lazy_text_is_stored_as_is(top: Scope, host: FakeHost) -> None:
+    """With lazy=False the (already evaluated) text is stored without evaluation."""
+    top.define("a", "${b}", lazy=False)
+    assert top["a"] == "${b}"
+    assert host.evaluated == []
+
+
+def test_quoted_lazy_value_is_evaluated_without_quotes(top: Scope) -> None:
+    """As in xacro, quotes are removed first and the remaining text is still evaluated lazily."""
+    top.define("x", "5", lazy=False)
+    top.define("q", "'${x}'", lazy=True)
+    assert top["q"] == 5
+
+
+def test_lazy_property_evaluated_in_defining_scope(top: Scope, host: FakeHost) -> None:
+    """A lazy property sees the names of the scope that defined it, not of the user's scope."""
+    top.define("x", "1", lazy=False)
+    top.define("y", "${x}", lazy=True)
+    child = Scope(top)
+    child.define("x", "2", lazy=False)
+    assert child["y"] == 1
+    assert host.evaluated[-1][1] is top
+
+
+def test_setitem_defines_lazily(top: Scope) -> None:
+    """`scope[name] = text` is a lazy definition."""
+    top["a"] = "${b}"
+    assert isinstance(dict.__getitem__(top, "a"), Unevaluated)
+    top["b"] = "3"
+    assert top["a"] == 3
+
+
+def test_set_raw_stores_without_typing(top: Scope, host: FakeHost) -> None:
+    """set_raw() stores the value untouched (no typing, no warning)."""
+    top.set_raw("m", "12")
+    top.set_raw("pi", "x")
+    assert dict.__getitem__(top, "m") == "12"
+    assert host.warnings == []
+
+
+def test_circular_definition_names_the_cycle(top: Scope) -> None:
+    """a -> b -> a is reported with the cycle and a hint about lazy_eval."""
+    top.define("a", "${b}", lazy=True)
+    top.define("b", "${a}", lazy=True)
+    with pytest.raises(XacroError) as info:
+        top["a"]
+    assert info.value.message == "circular variable definition: a -> b -> a"
+    assert "lazy_eval" in (info.value.hint or "")
+
+
+def test_self_reference_is_circular(top: Scope) -> None:
+    """A property that uses itself is a one-element cycle."""
+    top.define("a", "${a}", lazy=True)
+    with pytest.raises(XacroError, match=r"circular variable definition: a -> a$"):
+        top["a"]
+
+
+def test_cycle_report_starts_at_the_repeated_name(top: Scope) -> None:
+    """Names leading into the cycle are not part of it: x -> a -> b -> a reports a -> b -> a."""
+    top.define("x", "${a}", lazy=True)
+    top.define("a", "${b}", lazy=True)
+    top.define("b", "${a}", lazy=True)
+    with pytest.raises(XacroError) as info:
+        top["x"]
+    assert info.value.message.endswith(": a -> b -> a")
+
+
+PROPERTIES = ('<xacro:property name="a" value="${b}"/>\n'
+              '<xacro:property name="b" value="${a}"/>\n')
+VALUE_COL = len('<xacro:property name="a" value="') + 1   # the '$' of each value
+
+
+def test_circular_error_located_at_first_definition(top: Scope) -> None:
+    """The cycle error points at the first property's value and notes every definition."""
+    source = SourceFile("robot.xacro", PROPERTIES)
+    first = Element("xacro:property", {}, [], Pos(source, 1, 1))
+    second = Element("xacro:property", {}, [], Pos(source, 2, 1))
+    top.define("a", "${b}", lazy=True, where=(first, "value"))
+    top.define("b", "${a}", lazy=True, where=(second, "value"))
+    with pytest.raises(XacroError) as info:
+        top["a"]
+    err = info.value
+    assert (err.file, err.line, err.column) == ("robot.xacro", 1, VALUE_COL)
+    assert err.pos.end == VALUE_COL + len("${b}") - 1
+    assert err.notes == [
+        f"'a' is defined at robot.xacro:1:{VALUE_COL} as \"${{b}}\"",
+        f"'b' is defined at robot.xacro:2:{VALUE_COL} as \"${{a}}\"",
+    ]
+
+
+def test_circular_error_resets_resolution_state(top: Scope, host: FakeHost) -> None:
+    """After a cycle error nothing is left half-resolved: fixing the cycle makes it work."""
+    top.define("a", "${b}", lazy=True)
+    top.define("b", "${a}", lazy=True)
+    with pytest.raises(XacroError):
+        top["a"]
+    assert top.resolving == []
+    assert host.property_depth == 0
+    top.define("b", "9", lazy=False)
+    assert top["a"] == 9
+
+
+def test_error_inside_lazy_property_located_at_its_value(top: Scope) -> None:
+    """An unlocated error raised while evaluating a property is placed at its value text."""
+    source = SourceFile("robot.xacro", '<xacro:property name="a" value="${missing}"/>\n')
+    element = Element("xacro:property", {}, [], Pos(source, 1, 1))
+
+    class Failing(FakeHost):
+        def eval_text(self, text: str, scope: Scope) -> Any:
+            raise XacroError("boom")
+
+    scope = Scope({}, Failing())
+    scope.define("a", "${missing}", lazy=True, where=(element, "value"))
+    with pytest.raises(XacroError) as info:
+        scope["a"]
+    assert (info.value.line, info.value.column) == (1, VALUE_COL)
+    assert info.value.notes == ["while evaluating property 'a'"]
+
+
+def test_property_chain_deeper_than_limit_is_an_error() -> None:
+    """Properties referring to each other deeper than max_property_depth are refused."""
+    host = FakeHost(max_property_depth=3)
+    scope = Scope({}, host)
+    for name, target in zip("abcde", "bcdef"):
+        scope.define(name, "${" + target + "}", lazy=True)
+    scope.define("f", "1", lazy=False)
+    with pytest.raises(XacroError, match="more than 3 deep"):
+        scope["a"]
+
+
+def test_property_chain_within_limit_resolves() -> None:
+    """A chain exactly as deep as the limit is fine, and the depth counter returns to 0."""
+    host = FakeHost(max_property_depth=3)
+    scope = Scope({}, host)
+    for name, target in zip("abc", "bcd"):
+        scope.define(name, "${" + target + "}", lazy=True)
+    scope.define("d", "1", lazy=False)
+    assert scope["a"] == 1
+    assert host.property_depth == 0
+
+
+def test_depth_counter_restored_after_depth_error() -> None:
+    """After a too-deep error the counter is back at 0, so the limit stays the same next time."""
+    host = FakeHost(max_property_depth=3)
+    scope = Scope({}, host)
+    for name, target in zip("abcde", "bcdef"):
+        scope.define(name, "${" + target + "}", lazy=True)
+    scope.define("f", "1", lazy=False)
+    with pytest.raises(XacroError):
+        scope["a"]
+    assert host.property_depth == 0
+
+
+def test_redefining_global_symbol_warns(top: Scope, host: FakeHost) -> None:
+    """Defining a name the globals already have warns, but still defines it locally."""
+    top.define("pi", "3", lazy=True)
+    assert host.warnings == ["redefining global symbol: pi"]
+    assert top["pi"] == 3
+
+
+def test_redefining_local_symbol_does_not_warn(top: Scope, host: FakeHost) -> None:
+    """Only global names trigger the redefinition warning."""
+    top.define("a", "1", lazy=True)
+    Scope(top).define("a", "2", lazy=True)
+    assert host.warnings == []
+
+
+def test_remove_removes_from_every_enclosing_scope(top: Scope, host: FakeHost) -> None:
+    """remove() deletes the name from this scope and all enclosing ones."""
+    top.define("a", "1", lazy=False)
+    middle = Scope(top)
+    middle.define("a", "2", lazy=False)
+    inner = Scope(middle)
+    inner.define("a", "3", lazy=False)
+    inner.remove("a")
+    assert "a" not in inner
+    assert not top.own("a") and not middle.own("a")
+    assert host.warnings == []
+
+
+def test_remove_does_not_touch_globals(top: Scope, host: FakeHost) -> None:
+    """A global name cannot be removed: it stays, with a warning."""
+    Scope(top).remove("pi")
+    assert host.warnings == ["Cannot remove global symbol: pi"]
+    assert top["pi"] == math.pi
+
+
+def test_remove_missing_name_is_silent(top: Scope, host: FakeHost) -> None:
+    """Removing an unknown name does nothing."""
+    top.remove("nothing")
+    assert host.warnings == []
+
+
+def test_watching_host_sees_definitions_and_uses(host: FakeHost) -> None:
+    """A watching host is told about every definition and every use, with the scope."""
+    host.watching = True
+    scope = Scope({}, host)
+    where = object()
+    scope.define("a", "1", lazy=False)
+    scope.define("b", "${a}", lazy=True, where=where)
+    assert scope["b"] == 1
+    assert [(s, k, v) for s, k, v, _ in host.definitions][0] == (scope, "a", 1)
+    assert host.definitions[1][1] == "b" and host.definitions[1][3] is where
+    assert isinstance(host.definitions[1][2], Unevaluated)
+    assert (scope, "a", 1) in host.uses and (scope, "b", 1) in host.uses
+
+
+def test_not_watching_reports_nothing(top: Scope, host: FakeHost) -> None:
+    """Without watching, the host is not told anything."""
+    top.define("a", "1", lazy=False)
+    assert top["a"] == 1
+    assert host.uses == [] and host.definitions == []
