@@ -34,6 +34,13 @@ class XacroException(XacroError):
         self.exc = exc
         self.macros = [] if macro is None else [macro]
 
+    def __str__(self) -> str:
+        if self.suffix is None and self.exc is None:
+            return super().__str__()
+        # the reference's form: msg, the wrapped exception and the suffix, joined by spaces
+        items = [self.message, self.exc, self.suffix]
+        return " ".join(s for s in (str(e) for e in items) if s not in ("", "None"))
+
     @classmethod
     def wrap(cls, err: XacroError) -> XacroException:
         new = cls(err.message)
@@ -51,11 +58,15 @@ def _print_diagnostic(diagnostic: Diagnostic) -> None:
 # -- minidom nodes that write themselves the way xacro 2.1.1 does ----------------------------------
 
 class _Text(minidom.Text):
+    __slots__ = ()
+
     def writexml(self, writer: Any, indent: str = "", addindent: str = "", newl: str = "") -> None:
         writer.write(escape(f"{indent}{self.data}{newl}"))
 
 
 class _Element(minidom.Element):
+    __slots__ = ()
+
     def writexml(self, writer: Any, indent: str = "", addindent: str = "", newl: str = "") -> None:
         writer.write(indent + "<" + self.tagName)
         attrs = self._get_attributes()
@@ -135,18 +146,36 @@ def _from_minidom(node: minidom.Node) -> Any:
 # -- the reference's API -------------------------------------------------------------------------
 
 def parse(inp: Any, filename: str | None = None) -> minidom.Document:
-    """Parse a string, file object or (with inp=None) a file name into a minidom document."""
+    """Parse a string, file object or (with inp=None) a file name into a minidom document.
+
+    Its elements and texts write themselves the way the reference's patched minidom does.
+    """
     try:
         if inp is None:
             with open(filename) as handle:   # type: ignore[arg-type]
-                return minidom.parse(handle)
-        if isinstance(inp, str):
-            return minidom.parseString(inp)
-        if hasattr(inp, "read"):
-            return minidom.parse(inp)
+                doc = minidom.parse(handle)
+        elif isinstance(inp, str):
+            doc = minidom.parseString(inp)
+        elif hasattr(inp, "read"):
+            doc = minidom.parse(inp)
+        else:
+            return inp
     except OSError as exc:
         raise XacroException(f"{exc.strerror}: {exc.filename}") from None
-    return inp
+    _adopt_writers(doc)
+    return doc
+
+
+def _adopt_writers(node: minidom.Node) -> None:
+    """Give a parsed document's elements and texts xacro's writers (same layout, no patching)."""
+    stack = [node]
+    while stack:
+        current = stack.pop()
+        if type(current) is minidom.Element:
+            current.__class__ = _Element
+        elif type(current) is minidom.Text:
+            current.__class__ = _Text
+        stack.extend(current.childNodes)
 
 
 def _options(kwargs: Mapping[str, Any]) -> Options:

@@ -154,7 +154,8 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
     try:
         write_output(text, options.output, stdout)
     except OSError as exc:
-        stderr.write(f"error: Failed to open output: {exc}\n")
+        stderr.write(f"error: Failed to open output: cannot write {options.output}: "
+                     f"{exc.strerror or exc}" + (f" ({exc.filename})" if exc.filename else "") + "\n")
         return EXIT_ERROR
     return EXIT_OK
 
@@ -178,30 +179,39 @@ def report_internal_error(stderr: TextIO, err: object, verbosity: int) -> None:
 
 
 def write_output(text: str, path: str | None, stdout: TextIO) -> None:
-    """Write to stdout, or atomically to `path` (a temporary file renamed only when complete)."""
+    """Write to stdout, or atomically to `path` (a temporary file renamed only when complete).
+
+    A symlink is written through (its target is replaced, the link kept). Devices, pipes and
+    the /dev and /proc paths (such as /dev/stdout) are written directly: renaming over them
+    would replace the device node or a file another process holds open.
+    """
     if path is None:
         stdout.write(text)
         stdout.flush()
         return
-    if os.path.exists(path) and not os.path.isfile(path):
-        # a device or pipe such as /dev/stdout: nothing to replace atomically
+    target = os.path.realpath(path)
+    special = ("/dev/", "/proc/")
+    if (os.path.abspath(path).startswith(special) or target.startswith(special)
+            or (os.path.exists(path) and not os.path.isfile(path))):
         with open(path, "w", encoding="utf-8") as out:
             out.write(text)
         return
-    folder = os.path.dirname(path)
+    folder = os.path.dirname(target)
     if folder:
+        if os.path.exists(folder) and not os.path.isdir(folder):
+            raise NotADirectoryError(20, "Not a directory", folder)
         os.makedirs(folder, exist_ok=True)
     handle, temporary = tempfile.mkstemp(dir=folder or ".", prefix=".xacrokit-", suffix=".tmp")
     try:
         with os.fdopen(handle, "w", encoding="utf-8") as out:
             out.write(text)
-        if os.path.exists(path):
-            os.chmod(temporary, os.stat(path).st_mode & 0o7777)
+        if os.path.exists(target):
+            os.chmod(temporary, os.stat(target).st_mode & 0o7777)
         else:
             umask = os.umask(0)
             os.umask(umask)
             os.chmod(temporary, 0o666 & ~umask)
-        os.replace(temporary, path)
+        os.replace(temporary, target)
     except BaseException:
         if os.path.exists(temporary):
             os.unlink(temporary)

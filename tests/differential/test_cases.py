@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from support.runs import ament_prefix, clean_env, reference_available, run_ours, run_reference, tree_digest
+from support.runs import ament_prefix, clean_env, reference_available, run_ours, run_ours_process, run_reference, tree_digest
 
 CASES = Path(__file__).resolve().parent / "cases"
 
@@ -41,7 +41,8 @@ def test_case_matches_reference(case: Path) -> None:
     spec = case_spec(case)
     argv, cwd, env = load_case(case)
     reference = run_reference(argv, cwd, env, tree_digest(case))
-    ours = run_ours(argv, cwd, env)
+    # cases that write to the process's own stdout by path cannot run in-process
+    ours = (run_ours_process if spec.get("process") else run_ours)(argv, cwd, env)
     if "deliberate" in spec:
         # A documented difference: the reference fails (or crashes), we give the expected output.
         assert reference.returncode != 0, "the reference no longer differs here"

@@ -8,6 +8,7 @@ import io
 import json
 import os
 import subprocess
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator, Mapping, Sequence
@@ -16,6 +17,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SHARED = ROOT.parent / "shared"
 CORPUS = SHARED / "corpus"
 REFERENCE_XACRO = ROOT / ".venv-ref" / "bin" / "xacro"
+OUR_XACRO = Path(sys.executable).parent / "xacro"
 CACHE = ROOT / ".cache"
 CACHE_VERSION = "2"
 
@@ -91,6 +93,12 @@ def run_ours(argv: Sequence[str], cwd: Path, env: Mapping[str, str]) -> Run:
     with environment(cwd, env):
         code = xacro_main(list(argv), stdout=out, stderr=err)
     return Run(code, out.getvalue(), err.getvalue())
+
+
+def run_ours_process(argv: Sequence[str], cwd: Path, env: Mapping[str, str]) -> Run:
+    """xacrokit's installed `xacro` command as a process (for cases that write to /dev/stdout)."""
+    proc = subprocess.run([str(OUR_XACRO), *argv], cwd=cwd, env=dict(env), capture_output=True, timeout=120)
+    return Run(proc.returncode, proc.stdout.decode("utf-8", "replace"), proc.stderr.decode("utf-8", "replace"))
 
 
 def ament_prefix(packages: Mapping[str, Path], name: str) -> Path:

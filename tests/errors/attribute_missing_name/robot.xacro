@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <link name="l">
+    <xacro:attribute value="x"/>
+  </link>
+</robot>

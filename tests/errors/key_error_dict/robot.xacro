@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:property name="colors" value="${dict(red='1 0 0 1', blue='0 0 1 1')}"/>
+  <material name="m"><color rgba="${colors['green']}"/></material>
+</robot>

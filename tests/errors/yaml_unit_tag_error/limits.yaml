@@ -1,0 +1,2 @@
+lower: !degrees -90
+upper: !degrees ninety
