@@ -306,9 +306,22 @@ def run_args(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     return EXIT_OK
 
 
+def tool_command(module: str) -> Callable[[Sequence[str], TextIO, TextIO], int]:
+    """A subcommand that lives in its own module (`xacrokit.<module>.main`), imported only when run."""
+    def run(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
+        import importlib
+        return importlib.import_module(f"xacrokit.{module}").main(argv, stdout, stderr)
+    return run
+
+
 SUBCOMMANDS: dict[str, Callable[[Sequence[str], TextIO, TextIO], int]] = {
     "lint": run_lint,
     "args": run_args,
+    "check": tool_command("check"),
+    "graph": tool_command("graph"),
+    "info": tool_command("info"),
+    "refactor": tool_command("refactor"),
+    "view": tool_command("view"),
 }
 
 
