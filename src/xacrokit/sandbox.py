@@ -30,6 +30,13 @@ _NUMBERS = (int, float, bool, complex)
 _CONSUMERS = frozenset(id(f) for f in (sorted, list, tuple, set, frozenset, sum, min, max, any,
                                        all, dict, enumerate, zip, reversed, map, filter))
 _FORMAT_NUMBER = re.compile(r"\d+")
+_INTERNAL_TYPES = frozenset({types.MappingProxyType, types.CodeType, types.FrameType,
+                             types.TracebackType, types.CellType, types.ModuleType})
+
+
+def _made_by_sandbox(func: Any) -> bool:
+    """A lambda written in an expression: its globals are a scope, never a module's dict."""
+    return type(func) is types.FunctionType and type(func.__globals__) is not dict
 
 
 class SandboxError(Exception):
@@ -96,7 +103,7 @@ class Policy:
         if isinstance(obj, self.namespace_types):
             return obj.xacro_attribute(name)
         if name in REFUSED_ATTRIBUTES:
-            if isinstance(obj, str) or obj is str:
+            if name != "mro" and (isinstance(obj, str) or obj is str):
                 return self._format_method(obj, name)
             raise SandboxError(f"access to attribute '{name}' is not allowed")
         if type(obj) in SAFE_VALUE_TYPES or id(obj) in SAFE_TYPE_IDS:
@@ -127,6 +134,12 @@ class Policy:
             raise SandboxError("vars() is not allowed")
         if id(func) in _CONSUMERS:
             self.charge(sum(len(a) for a in args if hasattr(type(a), "__len__")))
+            if (func is map or func is filter) and args:
+                # map/filter call their function themselves: it must pass the policy per call
+                args = (self._guarded(args[0]),) + args[1:]
+        if "key" in kwargs:
+            # sorted/min/max/list.sort call their key function themselves
+            kwargs["key"] = self._guarded(kwargs["key"])
         owner = getattr(func, "__self__", None)
         if type(owner) is str:
             args = self._check_string_method(owner, func.__name__, args)
@@ -136,13 +149,19 @@ class Policy:
             raise SandboxError(f"a collection grew past {self.limits.max_collection} items (--max-collection)")
         return result
 
+    def _guarded(self, func: Any) -> Any:
+        """`func`, or a wrapper that routes every call of it through `call` when a builtin calls it."""
+        if func is None or id(func) in SAFE_TYPE_IDS or _made_by_sandbox(func):
+            return func
+        return lambda *args, **kwargs: self.call(func, *args, **kwargs)
+
     def _may_call(self, func: Any) -> bool:
         if id(func) in self.allowed_callables or id(func) in SAFE_TYPE_IDS:
             return True
         kind = type(func)
         if kind is types.FunctionType:
             # Functions made by sandboxed code (their globals are a scope) or marked as ours.
-            return type(func.__globals__) is not dict or getattr(func, "xacro_callable", False)
+            return _made_by_sandbox(func) or getattr(func, "xacro_callable", False)
         if kind is types.BuiltinMethodType:
             owner = func.__self__
             return (owner is math or type(owner) in SAFE_VALUE_TYPES or id(owner) in SAFE_TYPE_IDS
@@ -177,6 +196,9 @@ class Policy:
 
     def _check_result(self, result: Any) -> None:
         kind = type(result)
+        if kind in _INTERNAL_TYPES:
+            # class dictionaries, code and frames lead to everything; no call may hand them out
+            raise SandboxError(f"a {kind.__name__} object may not be used in expressions")
         if kind is str and len(result) > self.limits.max_string:
             raise SandboxError(f"a string of {len(result)} characters exceeds the limit of "
                                f"{self.limits.max_string} (--max-string-length)")

@@ -1,0 +1,183 @@
+"""Unit tests for xacrokit.sandbox: the policy every attribute access, call and operator passes."""
+
+from __future__ import annotations
+
+import types
+
+import pytest
+
+from xacrokit.api import process_string
+from xacrokit.errors import XacroError
+from xacrokit.sandbox import Limits, Policy, SandboxError, checked_math, trusted
+
+DOC = '<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">{}<a v="{}"/></robot>'
+# braces cannot appear inside ${}: format strings come in through these properties
+FORMATS = {"f_plus": "{0}+{1}", "f_class": "{0.__class__}", "f_named": "{a.__class__}",
+           "f_wide": "{0:>999999999}"}
+
+
+def value(expression: str, **settings: object) -> str:
+    """The attribute text `${expression}` expands to (with the FORMATS properties defined)."""
+    props = "".join(f'<xacro:property name="{k}" value="\'{v}\'"/>' for k, v in FORMATS.items())
+    expression = expression.replace("&", "&amp;").replace("<", "&lt;")
+    text = process_string(DOC.format(props, "${" + expression + "}"), **settings)
+    return text.split('<a v="', 1)[1].split('"/>', 1)[0]
+
+
+def refused(expression: str, **settings: object) -> str:
+    with pytest.raises(XacroError) as caught:
+        value(expression, **settings)
+    return str(caught.value)
+
+
+# -- what legitimate files do keeps working ------------------------------------------------------
+
+@pytest.mark.parametrize("expression, expected", [
+    ("python.list(python.map(lambda x: x * 2, [1, 2]))", "[2, 4]"),
+    ("python.list(python.map(python.str, [1, 2]))", "['1', '2']"),
+    ("python.list(python.filter(None, [0, 1, 2]))", "[1, 2]"),
+    ("python.list(python.filter(lambda v: v > 1, [1, 2, 3]))", "[2, 3]"),
+    ("python.sorted([3, 1, 2], key=lambda v: -v)", "[3, 2, 1]"),
+    ("python.max([-3, 2], key=python.abs)", "-3"),
+    ("python.min(['bb', 'a'], key=python.len)", "a"),
+    ("'a-b'.split('-')", "['a', 'b']"),
+    ("f_plus.format(1, 2)", "1+2"),
+    ("'%d mm' % 5", "5 mm"),
+    ("python.str(1.5).zfill(5)", "001.5"),
+    ("python.isinstance(1, python.int)", "True"),
+    ("python.type(1.5) is python.float", "True"),
+    ("math.factorial(10)", "3628800"),
+    ("2 ** 100", str(2 ** 100)),
+])
+def test_legitimate_expressions_work(expression: str, expected: str) -> None:
+    assert value(expression) == expected
+
+
+# -- higher-order builtins cannot be used to call what a direct call may not -------------------
+
+@pytest.mark.parametrize("expression", [
+    "python.list(python.map(python.vars, [python.type]))",
+    "python.list(python.filter(python.vars, [python.type]))",
+    "python.sorted([python.type], key=python.vars)",
+    "python.max([python.type], key=python.vars)",
+    "python.min([python.type], key=python.vars)",
+    "sorted([python.type], key=python.vars)",
+])
+def test_vars_cannot_be_reached_through_callbacks(expression: str) -> None:
+    assert "vars() is not allowed" in refused(expression)
+
+
+def test_type_with_three_arguments_is_refused_through_map() -> None:
+    message = refused("python.list(python.map(python.type, ['X'], [()], [python.dict()]))")
+    assert "type() may only be called with one argument" in message
+
+
+def test_vars_is_refused_directly() -> None:
+    assert "vars() is not allowed" in refused("python.vars(python.type)")
+
+
+def test_class_dictionary_cannot_be_subscripted_for_subclasses() -> None:
+    # the chain that led to every class of the process: vars(type)['__subclasses__']
+    message = refused("python.list(python.map(python.list(python.map(python.vars, [python.type]))[0]"
+                      "['__subclasses__'], [python.int]))")
+    assert "not allowed" in message
+
+
+@pytest.mark.parametrize("expression", [
+    "(1).__class__",
+    "''.__class__.__mro__",
+    "(lambda: 0).__globals__",
+    "[x for x in [1]].__class__",
+    "(x for x in [1]).gi_frame",
+    "f_class.format(1)",
+    "f_named.format_map(python.dict(a=1))",
+    "str.format(f_class, 1)",
+    "''.mro",
+    "python.type(1).mro()",
+])
+def test_internals_are_out_of_reach(expression: str) -> None:
+    message = refused(expression)
+    assert "not allowed" in message or "attribute" in message
+
+
+def test_function_type_cannot_be_called() -> None:
+    assert "not allowed" in refused("python.type(lambda: 0)(None, python.dict())")
+
+
+# -- limits --------------------------------------------------------------------------------------
+
+def test_big_power_refused_before_computing() -> None:
+    assert "--max-int-bits" in refused("9 ** 9 ** 9")
+
+
+def test_string_repetition_refused_before_building() -> None:
+    assert "--max-string-length" in refused("'a' * 10 ** 9")
+
+
+def test_list_repetition_refused() -> None:
+    assert "--max-collection" in refused("[0] * 10 ** 9")
+
+
+def test_shift_refused() -> None:
+    assert "--max-int-bits" in refused("1 << 10 ** 7")
+
+
+def test_work_budget_bounds_comprehensions() -> None:
+    assert "--max-work" in refused("python.len([i for i in python.range(1000) for j in python.range(1000)])",
+                                   max_work=100_000)
+
+
+def test_factorial_bounded() -> None:
+    assert "math.factorial() of a number over 5000" in refused("math.factorial(10 ** 6)")
+
+
+def test_format_width_bounded() -> None:
+    assert "--max-string-length" in refused("f_wide.format(1)")
+
+
+def test_percent_width_bounded() -> None:
+    assert "--max-string-length" in refused("'%999999999d' % 1")
+
+
+def test_join_size_checked_before_building() -> None:
+    message = refused("('x' * 1000).join(['a'] * 20000)", max_string_length=1_000_000)
+    assert "--max-string-length" in message
+
+
+# -- the Policy object itself --------------------------------------------------------------------
+
+def test_policy_refuses_underscore_names_on_anything() -> None:
+    policy = Policy(Limits())
+    with pytest.raises(SandboxError):
+        policy.getattr("text", "__class__")
+
+
+def test_policy_allows_only_marked_functions() -> None:
+    policy = Policy(Limits())
+
+    def ours() -> int:
+        return 1
+    with pytest.raises(SandboxError):
+        policy.call(ours)
+    assert policy.call(trusted(ours)) == 1
+
+
+def test_policy_guards_key_functions() -> None:
+    policy = Policy(Limits())
+
+    def secret(v: int) -> int:
+        return v
+    with pytest.raises(SandboxError):
+        policy.call(sorted, [2, 1], key=secret)
+
+
+def test_policy_refuses_class_dictionaries_as_results() -> None:
+    policy = Policy(Limits())
+    with pytest.raises(SandboxError, match="mappingproxy"):
+        policy.call(trusted(lambda: vars(type)))
+
+
+def test_checked_math_keeps_every_name() -> None:
+    names = checked_math()
+    assert names["pi"] == pytest.approx(3.141592653589793)
+    assert names["factorial"](5) == 120
