@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import os
 import sys
-import threading
-from typing import Any, Callable, Mapping
+import _thread   # not threading: its import is a measurable part of start-up
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Callable, Mapping
 
 from .context import UNTRUSTED_LIMITS, Context, Options
 from .dom import Document
@@ -143,10 +145,10 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
 
 STACK_BYTES = 512 * 1024 * 1024   # address space only; pages are used as deep recursion needs them
 RECURSION_LIMIT = 2_000_000
-_deep = threading.local()
+_deep = _thread._local()
 # Python's recursion limit is one setting for the whole process; it is raised while at least
 # one expansion runs and put back when the last one ends (the only shared state we keep).
-_limit_lock = threading.Lock()
+_limit_lock = _thread.allocate_lock()
 _limit_holders: list[int] = [0, 0]   # active expansions, the limit to restore
 
 
@@ -159,6 +161,8 @@ def run_deep(function: Callable[..., Any], *args: Any) -> Any:
     if getattr(_deep, "active", False):
         return function(*args)
     outcome: dict[str, Any] = {}
+    done = _thread.allocate_lock()
+    done.acquire()
 
     def target() -> None:
         _deep.active = True
@@ -166,17 +170,18 @@ def run_deep(function: Callable[..., Any], *args: Any) -> Any:
             outcome["value"] = function(*args)
         except BaseException as exc:   # handed to the calling thread below
             outcome["error"] = exc
+        finally:
+            done.release()
 
     _raise_recursion_limit()
     try:
-        previous = threading.stack_size()
-        threading.stack_size(STACK_BYTES)
+        previous = _thread.stack_size()
+        _thread.stack_size(STACK_BYTES)
         try:
-            worker = threading.Thread(target=target, name="xacrokit", daemon=True)
-            worker.start()
+            _thread.start_new_thread(target, ())
         finally:
-            threading.stack_size(previous)
-        worker.join()
+            _thread.stack_size(previous)
+        done.acquire()
     finally:
         _restore_recursion_limit()
     if "error" in outcome:

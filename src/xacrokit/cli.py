@@ -6,9 +6,9 @@ import argparse
 import contextlib
 import os
 import sys
-import tempfile
-import traceback
-from typing import Any, Callable, Sequence, TextIO
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Callable, Sequence, TextIO
 
 REMAP = ":="
 EXIT_OK, EXIT_FINDINGS, EXIT_ERROR = 0, 1, 2
@@ -175,6 +175,7 @@ def report_internal_error(stderr: TextIO, err: object, verbosity: int) -> None:
     stderr.write(getattr(err, "render")() + "\n")
     cause = getattr(err, "cause", None)
     if verbosity >= 3 and cause is not None:
+        import traceback
         traceback.print_exception(type(cause), cause, cause.__traceback__, file=stderr)
 
 
@@ -201,6 +202,7 @@ def write_output(text: str, path: str | None, stdout: TextIO) -> None:
         if os.path.exists(folder) and not os.path.isdir(folder):
             raise NotADirectoryError(20, "Not a directory", folder)
         os.makedirs(folder, exist_ok=True)
+    import tempfile
     handle, temporary = tempfile.mkstemp(dir=folder or ".", prefix=".xacrokit-", suffix=".tmp")
     try:
         with os.fdopen(handle, "w", encoding="utf-8") as out:

@@ -6,10 +6,9 @@ All state of one run lives here and is passed down explicitly; nothing is kept a
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping
-
-import yaml
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Callable, Mapping
 
 from . import yamlio
 from .dom import Document, Marker
@@ -24,12 +23,12 @@ from .source import Frame, Pos
 from .symbols import Scope, Unevaluated
 from .yamlio import YamlDict, YamlList
 
-Reporter = Callable[[Diagnostic], None]
+if TYPE_CHECKING:
+    Reporter = Callable[[Diagnostic], None]
 
 
-@dataclass
 class Options:
-    """How to process: the reference's options plus ours."""
+    """How to process: the reference's options plus ours (class attributes are the defaults)."""
 
     verbosity: int = 1
     root_dir: str | None = None
@@ -45,6 +44,22 @@ class Options:
     max_int_bits: int = 1 << 16
     environ: Mapping[str, str] | None = None
     allow_dirs: tuple[str, ...] = ()
+
+    def __init__(self, **settings: Any) -> None:
+        for name, value in settings.items():
+            if not hasattr(Options, name) or name.startswith("_"):
+                raise TypeError(f"Options() got an unexpected keyword argument '{name}'")
+            setattr(self, name, value)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Options) and self.settings() == other.settings()
+
+    def settings(self) -> dict[str, Any]:
+        """Every option with its value (defaults included)."""
+        return {name: getattr(self, name) for name in Options.__annotations__}
+
+    def __repr__(self) -> str:
+        return "Options(" + ", ".join(f"{k}={v!r}" for k, v in self.settings().items()) + ")"
 
 
 # Tighter limits for --untrusted (trusted=False), used unless a limit is given explicitly.
@@ -84,6 +99,8 @@ class Context:
         self.marker_generation = 0
         self.elements = 0
         self.property_depth = 0
+        self.scope_owners: dict[str, int] = {}   # see symbols.Scope: lookup shortcuts
+        self.scope_fills = 0
         self.max_collection = options.max_collection
         self.globals = build_globals(self)
         limits = Limits(options.max_int_bits, options.max_string_length, options.max_collection,
@@ -177,6 +194,7 @@ class Context:
             fail(f"cannot read YAML file '{path}': {exc.strerror}",
                  hint="the path is taken relative to the file being processed")
         self.filestack.append(path)
+        import yaml   # imported on first use: most documents load no YAML
         try:
             return yamlio.load(text, self._yaml(), self.options.max_collection)
         except ValueError as exc:

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Any, Union
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Union
 
 from .source import Pos
 
@@ -113,7 +115,8 @@ class Doctype:
         self.pos = pos
 
 
-Node = Union[Element, Text, CData, Comment, ProcessingInstruction, Doctype]
+if TYPE_CHECKING:
+    Node = Union[Element, Text, CData, Comment, ProcessingInstruction, Doctype]
 
 
 class Document:

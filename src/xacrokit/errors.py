@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
-import difflib
 import unicodedata
-from typing import Iterable, NoReturn
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Iterable, NoReturn
 
 from .source import Frame, Pos
 
@@ -139,6 +140,7 @@ def _width(char: str) -> int:
 
 def did_you_mean(name: str, candidates: Iterable[str]) -> str | None:
     """'did you mean 'x'?' for the closest candidate, if one is close enough."""
+    import difflib   # only when an error needs a suggestion
     close = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.6)
     return f"did you mean '{close[0]}'?" if close else None
 

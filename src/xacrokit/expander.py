@@ -7,10 +7,11 @@ minidom lists in place, so no sibling list is ever re-scanned (the reference's q
 from __future__ import annotations
 
 import ast
-import glob
 import os
 import re
-from typing import Any, Callable
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Callable
 
 from .context import Context
 from .dom import COMMENT, ELEMENT, MARKER, TEXT, Comment, Document, Element, Text
@@ -350,6 +351,7 @@ class Expander:
         ctx = self.ctx
         pattern = ctx.abs_filename(str(self.evaluate(node, "filename", spec, symbols)))
         if _GLOB.search(pattern):
+            import glob
             names = sorted(glob.glob(pattern))
             if ctx.guard is not None and not all(ctx.guard.allows(ctx.open_path(n)) for n in names):
                 fail(f"the include pattern '{pattern}' matches files outside the allowed folders "

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Any
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any
 
 from .errors import XacroError, did_you_mean
 from .expressions import ExpressionError, compile_expression

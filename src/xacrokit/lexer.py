@@ -7,8 +7,8 @@ drop one `$`, and a `$` not followed by text is an error unless it ends the stri
 from __future__ import annotations
 
 import re
+from collections import namedtuple
 from functools import lru_cache
-from typing import NamedTuple
 
 TEXT = 0
 EXPR = 1        # ${...}: payload is the text between the braces
@@ -24,10 +24,10 @@ _RULES = (
 )
 
 
-class Token(NamedTuple):
-    kind: int
-    value: str
-    offset: int   # where the token starts in the lexed text
+class Token(namedtuple("Token", "kind value offset")):
+    """One token: its kind, its text, and `offset`, where it starts in the lexed text."""
+
+    __slots__ = ()
 
 
 @lru_cache(maxsize=65536)

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Any, Iterator, Mapping
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Iterator, Mapping
 
 from .api import Result, expand_file
 from .dom import ELEMENT, Document, Element

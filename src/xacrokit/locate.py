@@ -6,7 +6,9 @@ Elements know where they start; the rest is recovered lazily, only when a messag
 from __future__ import annotations
 
 import re
-from typing import Any
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any
 
 from .source import Pos, SourceFile
 

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import builtins
 import re
-from typing import Any, Callable, Protocol
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Callable
 
 from .errors import fail
 from .sandbox import SandboxError, checked_math, trusted
@@ -34,19 +36,21 @@ class Namespace(dict):
         return f"<namespace with {len(self)} names>"
 
 
-class Host(Protocol):
-    """What the xacro.* functions need from the processing context."""
+if TYPE_CHECKING:
+    from typing import Protocol
 
-    args: dict[str, str]
-    max_collection: int
+    class Host(Protocol):
+        """What the xacro.* functions need from the processing context."""
 
-    def warn(self, message: str) -> None: ...
-    def arg_value(self, name: str) -> str: ...
-    def user_message(self, severity: str, parts: tuple[Any, ...], location: bool) -> None: ...
-    def print_location(self) -> None: ...
-    def load_yaml(self, filename: str) -> Any: ...
-    def abs_filename(self, spec: str) -> str: ...
+        args: dict[str, str]
+        max_collection: int
 
+        def warn(self, message: str) -> None: ...
+        def arg_value(self, name: str) -> str: ...
+        def user_message(self, severity: str, parts: tuple[Any, ...], location: bool) -> None: ...
+        def print_location(self) -> None: ...
+        def load_yaml(self, filename: str) -> Any: ...
+        def abs_filename(self, spec: str) -> str: ...
 
 def tokenize(text: str, sep: str = ",; ", skip_empty: bool = True) -> list[str]:
     """Split text at any of the separator characters (xacro.tokenize)."""

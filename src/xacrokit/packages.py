@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import os
 import re
-from typing import Mapping
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Mapping
 from xml.parsers import expat
 
 RESOURCE_INDEX = os.path.join("share", "ament_index", "resource_index", "packages")

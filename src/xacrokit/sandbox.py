@@ -16,7 +16,9 @@ import math
 import re
 import string
 import types
-from typing import Any, Callable, Iterable
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Callable, Iterable
 
 from .expressions import Compiled
 

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Any, Callable, Iterator
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Callable, Iterator
 
 from .errors import XacroError, fail
 from .locate import attribute_position
@@ -57,7 +59,16 @@ class Scope(dict):
     (an empty dict) so that no code evaluated with it can reach Python's builtins.
     """
 
-    __slots__ = ("parent", "root", "host", "namespace", "resolving", "depth")
+    __slots__ = ("parent", "root", "host", "namespace", "resolving", "depth", "owners", "up",
+                 "up_fills", "has_children")
+
+    # Lookups stay O(1) however deep macros recurse (xacro's scoping is dynamic: a macro's scope
+    # hangs below its caller's). Two shortcuts, both exact:
+    #  - `owners` (shared by every scope of one host) counts the scopes that hold each name; a
+    #    name no scope holds is looked up in the globals at once;
+    #  - `up` skips ancestors that were empty when this scope was made. It stays valid while the
+    #    host's `scope_fills` is unchanged: that counts the empty scopes with children that
+    #    received a name since.
 
     def __init__(self, parent: Scope | dict | None = None, host: Host | None = None,
                  namespace: bool = False) -> None:
@@ -66,7 +77,9 @@ class Scope(dict):
         if parent is None:
             parent = {}
         self.parent = parent
+        self.has_children = False
         if isinstance(parent, Scope):
+            parent.has_children = True
             self.root = parent.root
             self.host = host if host is not None else parent.host
             self.depth = parent.depth + 1
@@ -74,12 +87,26 @@ class Scope(dict):
             self.root = parent
             self.host = host
             self.depth = 0
+        host = self.host
+        self.owners: dict[str, int] | None = getattr(host, "scope_owners", None)
+        fills = host.scope_fills if self.owners is not None else -1
+        self.up_fills = fills
+        if not isinstance(parent, Scope) or self.owners is None:
+            self.up = parent
+        elif dict.__len__(parent) > 1 or parent.up_fills != fills:
+            self.up = parent
+        else:
+            self.up = parent.up
         self.namespace = namespace
-        self.resolving: list[str] = []
+        self.resolving: dict[str, None] = {}
 
     # -- lookup ---------------------------------------------------------------------------
 
     def __getitem__(self, key: str) -> Any:
+        owners = self.owners
+        if owners is not None and key not in owners:
+            return self.root[key]
+        fills = self.host.scope_fills if owners is not None else -2
         scope: Any = self
         get = dict.get
         while True:
@@ -90,9 +117,18 @@ class Scope(dict):
                 if scope.host is not None and scope.host.watching:
                     scope.host.on_use(scope, key, value)
                 return value
-            scope = scope.parent
+            scope = scope.up if scope.up_fills == fills else scope.parent
             if type(scope) is not Scope:
                 return scope[key]
+
+    def _store(self, key: str, value: Any) -> None:
+        """Every new name enters a scope here, so the lookup shortcuts stay exact."""
+        owners = self.owners
+        if owners is not None and not dict.__contains__(self, key):
+            owners[key] = owners.get(key, 0) + 1
+            if self.has_children and dict.__len__(self) == 1:
+                self.host.scope_fills += 1
+        dict.__setitem__(self, key, value)
 
     def lookup(self, key: str, default: Any = None) -> Any:
         try:
@@ -101,6 +137,8 @@ class Scope(dict):
             return default
 
     def __contains__(self, key: object) -> bool:
+        if self.owners is not None and key not in self.owners:
+            return key in self.root
         scope: Any = self
         while type(scope) is Scope:
             if dict.__contains__(scope, key):
@@ -113,7 +151,8 @@ class Scope(dict):
 
     def _resolve(self, key: str, lazy: Unevaluated) -> Any:
         if key in self.resolving:
-            cycle = self.resolving[self.resolving.index(key):] + [key]
+            chain = list(self.resolving)
+            cycle = chain[chain.index(key):] + [key]
             notes = []
             for name in cycle[:-1]:
                 value = dict.get(self, name)
@@ -130,7 +169,7 @@ class Scope(dict):
                  f"(evaluating '{key}')", lazy.position(),
                  hint="raise the limit with --max-property-depth N")
         host.property_depth += 1
-        self.resolving.append(key)
+        self.resolving[key] = None
         try:
             value = literal(host.eval_text(lazy.text, self))
         except XacroError as err:
@@ -142,7 +181,7 @@ class Scope(dict):
                 err.notes.append(f"while evaluating property '{key}'")
             raise
         finally:
-            self.resolving.remove(key)
+            del self.resolving[key]
             host.property_depth -= 1
         dict.__setitem__(self, key, value)
         if host.watching:
@@ -158,7 +197,7 @@ class Scope(dict):
         value = literal(value)
         if lazy and isinstance(value, str):
             value = Unevaluated(value, where)
-        dict.__setitem__(self, key, value)
+        self._store(key, value)
         if self.host is not None and self.host.watching:
             self.host.on_define(self, key, value, where)
 
@@ -167,13 +206,16 @@ class Scope(dict):
 
     def set_raw(self, key: str, value: Any) -> None:
         """Store a value as is (macros, namespaces, blocks)."""
-        dict.__setitem__(self, key, value)
+        self._store(key, value)
 
     def remove(self, key: str) -> None:
         """Remove `key` from this scope and every enclosing one (not from the globals)."""
         scope: Any = self
         while type(scope) is Scope:
-            dict.pop(scope, key, None)
+            if dict.pop(scope, key, _MISSING) is not _MISSING and scope.owners is not None:
+                scope.owners[key] -= 1
+                if not scope.owners[key]:
+                    del scope.owners[key]
             scope = scope.parent
         if key in self.root:
             self.host.warn(f"Cannot remove global symbol: {key}")
@@ -270,4 +312,5 @@ def boolean(value: Any, condition: Any) -> bool:
          hint="use true/false, 1/0, or an expression such as ${x > 0}")
 
 
-MacroLookup = Callable[[str], Any]
+if TYPE_CHECKING:
+    MacroLookup = Callable[[str], Any]

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import math
-from typing import Any, Callable, Iterator
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Callable, Iterator
 
-import yaml
 
 # tag -> factor to the base unit (radians, metres)
 UNIT_TAGS: dict[str, float] = {
@@ -64,6 +65,7 @@ def wrap(item: Any) -> Any:
 
 def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
     """A SafeLoader subclass with the unit tags; `evaluate_unit` computes a tag's expression."""
+    import yaml   # imported on first use: most documents load no YAML
 
     class Loader(yaml.SafeLoader):
         pass
@@ -79,6 +81,7 @@ def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
 
 
 def load(text: str, loader: type, max_items: int) -> Any:
+    import yaml
     data = yaml.load(text, Loader=loader)
     size = expanded_size(data, max_items)
     if size > max_items:

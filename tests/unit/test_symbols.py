@@ -394,7 +394,7 @@ def test_circular_error_resets_resolution_state(top: Scope, host: FakeHost) -> N
     top.define("b", "${a}", lazy=True)
     with pytest.raises(XacroError):
         top["a"]
-    assert top.resolving == []
+    assert not top.resolving
     assert host.property_depth == 0
     top.define("b", "9", lazy=False)
     assert top["a"] == 9
@@ -510,3 +510,55 @@ def test_not_watching_reports_nothing(top: Scope, host: FakeHost) -> None:
     top.define("a", "1", lazy=False)
     assert top["a"] == 1
     assert host.uses == [] and host.definitions == []
+
+
+# -- lookup shortcuts (owners count and skip pointers) ---------------------------------------
+
+class ShortcutHost(FakeHost):
+    """A host with the lookup-shortcut state the real Context carries."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.scope_owners: dict[str, int] = {}
+        self.scope_fills = 0
+
+
+def chain(depth: int) -> tuple[Scope, list[Scope]]:
+    host = ShortcutHost()
+    scopes = [Scope({"pi": math.pi}, host)]
+    for _ in range(depth):
+        scopes.append(Scope(scopes[-1]))
+    return scopes[-1], scopes
+
+
+def test_global_names_are_found_from_deep_scopes() -> None:
+    inner, _ = chain(50)
+    assert inner["pi"] == math.pi
+    assert "pi" in inner
+    with pytest.raises(KeyError):
+        inner["nothing"]
+
+
+def test_name_added_later_to_a_skipped_empty_ancestor_is_seen() -> None:
+    inner, scopes = chain(10)
+    assert "x" not in inner
+    scopes[3].set_raw("x", 1)          # scope 3 was empty (and skipped) when scope 10 was made
+    assert inner["x"] == 1
+    scopes[7].define("x", "2", lazy=False)
+    assert inner["x"] == 2
+
+
+def test_shadowing_a_global_is_seen_and_removal_restores_it() -> None:
+    inner, scopes = chain(5)
+    scopes[2].define("pi", "3", lazy=False)
+    assert inner["pi"] == 3
+    inner.remove("pi")
+    assert inner["pi"] == math.pi
+    assert "pi" not in scopes[2].host.scope_owners
+
+
+def test_new_scopes_below_a_filled_scope_see_its_names() -> None:
+    inner, scopes = chain(3)
+    scopes[1].set_raw("m", "macro")
+    deeper = Scope(Scope(inner))
+    assert deeper["m"] == "macro"
