@@ -60,7 +60,7 @@ def expand_file(path: Any, mappings: Mapping[str, Any] | None = None, *,
     options = _options(options, root_dir, settings)
     opened = os.path.join(options.root_dir or os.curdir, name)
     try:
-        source = read_source(opened, name)
+        source = read_source(opened, name, options.record)
     except OSError as exc:
         fail(f"{exc.strerror or 'cannot read file'}: {name}",
              hint="check the path; relative paths are taken from the current directory"

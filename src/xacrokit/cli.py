@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-import argparse
-import contextlib
 import os
 import sys
-TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+
+# argparse, contextlib and typing are imported where needed: a cache hit starts without them
+TYPE_CHECKING = False
 if TYPE_CHECKING:
+    import argparse
     from typing import Any, Callable, Sequence, TextIO
 
 REMAP = ":="
@@ -36,6 +37,7 @@ def split_mappings(argv: Sequence[str]) -> tuple[dict[str, str], list[str]]:
 
 
 def package_option(text: str) -> tuple[str, str]:
+    import argparse
     name, sep, folder = text.partition("=")
     if not sep or not name or not folder:
         raise argparse.ArgumentTypeError(f"expected NAME=DIR, got '{text}'")
@@ -43,6 +45,7 @@ def package_option(text: str) -> tuple[str, str]:
 
 
 def expand_parser(prog: str) -> argparse.ArgumentParser:
+    import argparse
     parser = argparse.ArgumentParser(prog=prog, usage=f"{prog} [options] <input> [name:=value ...]",
                                      description="Expand a xacro file into XML (URDF, SRDF, SDF ...).")
     parser.add_argument("input", nargs="?", help="the xacro file to expand")
@@ -67,6 +70,9 @@ def expand_parser(prog: str) -> argparse.ArgumentParser:
                              "folders and --allow-dir, no environment variables, tighter limits")
     parser.add_argument("--allow-dir", action="append", default=[], metavar="DIR",
                         help="a folder untrusted files may also read (repeatable)")
+    parser.add_argument("--cache", metavar="DIR", default=None,
+                        help="reuse the output of an earlier identical run when no input changed "
+                             "(default: $XACROKIT_CACHE; unset means no cache)")
     add_limit_options(parser)
     return parser
 
@@ -104,6 +110,9 @@ def limit_settings(options: argparse.Namespace) -> dict[str, Any]:
 
 def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
                allow_lint: bool = False) -> int:
+    quick = cache_hit(argv, stdout, stderr)
+    if quick is not None:
+        return quick
     try:
         mappings, rest = split_mappings(argv)
     except UsageError as exc:
@@ -114,6 +123,7 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
         parser.add_argument("--lint", action="store_true",
                             help="also report silent mistakes (see `xacrokit lint`) on stderr")
     try:
+        import contextlib
         with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
             options = parser.parse_args(rest)
     except SystemExit as exc:
@@ -126,6 +136,14 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
     if options.in_order:
         stderr.write("xacro: in-order processing became default in ROS Melodic. You can drop the option.\n")
     reporter = diagnostic_printer(stderr)
+    cached = cache_request(argv, options, verbosity)
+    if cached is not None:
+        entry = cached.lookup()
+        if entry is not None:
+            stderr.write(entry["messages"])
+            return finish_output(entry["output"], options.output, stdout, stderr)
+        messages: list[str] = []
+        reporter = diagnostic_printer(Tee(stderr, messages))
     from .api import expand_file
     from .errors import InternalError, XacroError
     try:
@@ -138,9 +156,10 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
             for finding in report.findings:
                 reporter(finding)
         else:
+            record = cached.record if cached is not None else None
             result = expand_file(options.input, mappings, packages=dict(options.package),
                                  root_dir=options.root_dir, on_warning=reporter, verbosity=verbosity,
-                                 **limit_settings(options))
+                                 record=record, **limit_settings(options))
         text = " ".join(result.deps) if options.just_deps else result.text
     except InternalError as err:
         report_internal_error(stderr, err, verbosity)
@@ -151,13 +170,129 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
     except Exception as exc:   # a bug in xacrokit outside the expansion itself
         report_internal_error(stderr, InternalError(exc, None, None), verbosity)
         return EXIT_ERROR
+    if cached is not None:
+        cached.store(result.context.env_read, text, "".join(messages))
+    return finish_output(text, options.output, stdout, stderr)
+
+
+def finish_output(text: str, output: str | None, stdout: TextIO, stderr: TextIO) -> int:
     try:
-        write_output(text, options.output, stdout)
+        write_output(text, output, stdout)
     except OSError as exc:
-        stderr.write(f"error: Failed to open output: cannot write {options.output}: "
+        stderr.write(f"error: Failed to open output: cannot write {output}: "
                      f"{exc.strerror or exc}" + (f" ({exc.filename})" if exc.filename else "") + "\n")
         return EXIT_ERROR
     return EXIT_OK
+
+
+class Tee:
+    """A stream that writes through and keeps a copy (the messages a cache entry replays)."""
+
+    def __init__(self, stream: TextIO, copy: list[str]) -> None:
+        self.stream = stream
+        self.copy = copy
+
+    def write(self, text: str) -> int:
+        self.copy.append(text)
+        return self.stream.write(text)
+
+    def flush(self) -> None:
+        self.stream.flush()
+
+
+class CachedRequest:
+    """One run's view of the compile cache: its key (the exact command line, in this working
+    directory, with this version) and the record of what the expansion reads."""
+
+    def __init__(self, folder: str, argv: Sequence[str], input_file: str,
+                 packages: dict[str, str], root_dir: str | None, trusted: bool) -> None:
+        from . import __version__
+        from .cache import Cache, Record, request_key
+        self.cache = Cache(folder)
+        self.key = request_key(__version__, list(argv))
+        self.record = Record()
+        self.input_file = input_file
+        self.packages = packages
+        self.root_dir = root_dir
+        self.trusted = trusted
+        self.resolver: Any = None
+
+    def lookup(self) -> dict[str, Any] | None:
+        return self.cache.lookup(self.key, os.environ, self.resolve)
+
+    def resolve(self, name: str) -> str:
+        """Where `name` resolves now, the way the expansion resolves it."""
+        if self.resolver is None:
+            from .packages import PackageResolver
+            opened = os.path.join(self.root_dir or os.curdir, self.input_file)
+            self.resolver = PackageResolver(self.packages, os.environ,
+                                            opened if self.trusted else None,
+                                            use_environment=self.trusted)
+        return self.resolver.find(name)
+
+    def store(self, env_read: dict[str, str | None], text: str, messages: str) -> None:
+        self.cache.store(self.key, self.record, env_read, text, messages)
+
+
+def cache_request(argv: Sequence[str], options: argparse.Namespace,
+                  verbosity: int) -> CachedRequest | None:
+    """The cache for this run: --cache or $XACROKIT_CACHE, for plain expansions only."""
+    folder = options.cache or os.environ.get("XACROKIT_CACHE")
+    if not folder or options.just_deps or getattr(options, "lint", False) or verbosity > 1:
+        return None
+    return CachedRequest(folder, argv, options.input, dict(options.package), options.root_dir,
+                         not options.untrusted)
+
+
+# Options a cache hit understands without argparse; any other option takes the normal path.
+_QUICK_VALUES = frozenset({"-o", "--cache", "--package", "--root-dir", "--allow-dir"}
+                          | {"--" + name.replace("_", "-") for name in LIMITS})
+_QUICK_FLAGS = frozenset({"-q", "--untrusted", "--inorder", "-i"})
+
+
+def cache_hit(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int | None:
+    """Answer from the compile cache before anything else is imported; None: not a hit."""
+    folder = os.environ.get("XACROKIT_CACHE")
+    output = root_dir = input_file = None
+    packages: dict[str, str] = {}
+    trusted = True
+    index = 0
+    while index < len(argv):
+        token = argv[index]
+        if REMAP in token:
+            index += 1
+        elif token in _QUICK_VALUES:
+            if index + 1 >= len(argv) or REMAP in argv[index + 1]:
+                return None
+            value = argv[index + 1]
+            if token == "-o":
+                output = value
+            elif token == "--cache":
+                folder = value
+            elif token == "--root-dir":
+                root_dir = value
+            elif token == "--package":
+                name, sep, path = value.partition("=")
+                if not (name and sep and path):
+                    return None
+                packages[name] = path
+            index += 2
+        elif token in _QUICK_FLAGS:
+            trusted = trusted and token != "--untrusted"
+            index += 1
+        elif token.startswith("-") or input_file is not None:
+            return None
+        else:
+            input_file = token
+            index += 1
+    if not folder or input_file is None or "-i" in argv or "--inorder" in argv:
+        return None
+    request = CachedRequest(folder, argv, input_file, packages, root_dir, trusted)
+    entry = request.lookup()
+    if entry is None:
+        return None
+    stderr.write(entry["messages"])
+    return finish_output(entry["output"], output, stdout, stderr)
 
 
 def diagnostic_printer(stderr: TextIO) -> Callable[[object], None]:
@@ -222,6 +357,7 @@ def write_output(text: str, path: str | None, stdout: TextIO) -> None:
 
 def input_parser(prog: str, description: str) -> argparse.ArgumentParser:
     """The arguments every subcommand that reads a xacro file shares."""
+    import argparse
     parser = argparse.ArgumentParser(prog=prog, description=description,
                                      usage=f"{prog} [options] FILE [name:=value ...]")
     parser.add_argument("input", metavar="FILE", help="the .xacro (or .urdf) file")
@@ -240,6 +376,7 @@ def parse_input_args(parser: argparse.ArgumentParser, argv: Sequence[str], stdou
         stderr.write(f"{parser.prog}: error: {exc}\n")
         return None, {}, EXIT_ERROR
     try:
+        import contextlib
         with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
             return parser.parse_args(rest), mappings, EXIT_OK
     except SystemExit as exc:

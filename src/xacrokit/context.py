@@ -44,6 +44,7 @@ class Options:
     max_int_bits: int = 1 << 16
     environ: Mapping[str, str] | None = None
     allow_dirs: tuple[str, ...] = ()
+    record: Any = None   # a cache.Record: told every file read, glob and package, for --cache
 
     def __init__(self, **settings: Any) -> None:
         for name, value in settings.items():
@@ -179,7 +180,7 @@ class Context:
             self.guard.check(path, filename)
         document = self.documents.get(path)
         if document is None:
-            document = parse_file(path, filename, self.frame)
+            document = parse_file(path, filename, self.frame, self.options.record)
             self.documents[path] = document
         return document
 
@@ -188,8 +189,12 @@ class Context:
         if self.guard is not None:
             self.guard.check(path, path)
         try:
-            with open(path, encoding="utf-8") as handle:
-                text = handle.read()
+            with open(path, "rb") as handle:
+                raw = handle.read()
+            if self.options.record is not None:
+                self.options.record.read(path, raw)
+            # text mode, as the reference reads it: UTF-8, universal newlines
+            text = raw.decode("utf-8").replace("\r\n", "\n").replace("\r", "\n")
         except OSError as exc:
             fail(f"cannot read YAML file '{path}': {exc.strerror}",
                  hint="the path is taken relative to the file being processed")
@@ -263,7 +268,10 @@ class Context:
 
     def find_package(self, name: str) -> str:
         try:
-            return self.resolver.find(name)
+            folder = self.resolver.find(name)
+            if self.options.record is not None:
+                self.options.record.packages[name] = folder
+            return folder
         except PackageNotFound as exc:
             fail(f"package '{name}' not found", hint="searched: " + "; ".join(exc.searched)
                  + f". Pass --package {name}=DIR to say where it is.")

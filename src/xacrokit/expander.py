@@ -353,6 +353,8 @@ class Expander:
         if _GLOB.search(pattern):
             import glob
             names = sorted(glob.glob(pattern))
+            if ctx.options.record is not None:
+                ctx.options.record.globs[pattern] = names
             if ctx.guard is not None and not all(ctx.guard.allows(ctx.open_path(n)) for n in names):
                 fail(f"the include pattern '{pattern}' matches files outside the allowed folders "
                      "(untrusted mode)", self.at(node, "filename"), stack=ctx.frame,

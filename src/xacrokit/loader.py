@@ -9,6 +9,10 @@ from __future__ import annotations
 
 from xml.parsers import expat
 
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    from typing import Any
+
 from .dom import (CDATA, TEXT, CData, Comment, Doctype, Document, Element,
                   ProcessingInstruction, Text)
 from .errors import fail
@@ -18,10 +22,15 @@ _FIRST_BUFFER = 16 * 1024   # minidom reads files in chunks of this many charact
 XACRO_NS_HINT = 'declare the xacro namespace on the root element: xmlns:xacro="http://www.ros.org/wiki/xacro"'
 
 
-def read_source(path: str, display: str | None = None) -> SourceFile:
-    """Read a file as the reference does (text mode, UTF-8), keeping the path as given."""
+def read_source(path: str, display: str | None = None, record: Any = None) -> SourceFile:
+    """Read a file as the reference does (text mode, UTF-8), keeping the path as given.
+
+    `record` (a cache.Record) is told the bytes read, for the compile cache.
+    """
     with open(path, "rb") as handle:
         raw = handle.read()
+    if record is not None:
+        record.read(path, raw)
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -50,8 +59,9 @@ def parse_source(source: SourceFile, stack: Frame | None = None) -> Document:
     return Document(builder.top, builder.root, source)
 
 
-def parse_file(path: str, display: str | None = None, stack: Frame | None = None) -> Document:
-    return parse_source(read_source(path, display), stack)
+def parse_file(path: str, display: str | None = None, stack: Frame | None = None,
+               record: Any = None) -> Document:
+    return parse_source(read_source(path, display, record), stack)
 
 
 def _fail_xml(source: SourceFile, exc: expat.ExpatError, stack: Frame | None) -> None:

@@ -3,16 +3,20 @@
 from __future__ import annotations
 
 import os
-import re
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Mapping
-from xml.parsers import expat
 
 RESOURCE_INDEX = os.path.join("share", "ament_index", "resource_index", "packages")
-_VALID_NAME = re.compile(r"[a-zA-Z0-9][a-zA-Z0-9_-]+", re.ASCII)
+_NAME_START = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789")
+_NAME_CHARS = _NAME_START | {"_", "-"}
 _SKIP_MARKERS = ("CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE")
 MAX_SCAN_DEPTH = 8
+
+
+def valid_package_name(name: str) -> bool:
+    """Two or more ASCII letters, digits, '_' or '-', not starting with '_' or '-' (ament's rule)."""
+    return len(name) >= 2 and name[0] in _NAME_START and all(c in _NAME_CHARS for c in name)
 
 
 class PackageNotFound(LookupError):
@@ -59,7 +63,7 @@ class PackageResolver:
         searched: list[str] = []
         if name in self.explicit:
             return self.explicit[name]
-        if not _VALID_NAME.fullmatch(name):
+        if not valid_package_name(name):
             raise InvalidPackageName(f"'{name}' is not a valid package name")
         searched.append("--package mappings" + (f" ({', '.join(sorted(self.explicit))})"
                                                  if self.explicit else " (none given)"))
@@ -161,6 +165,7 @@ def scan_packages(root: str, depth: int = MAX_SCAN_DEPTH) -> dict[str, str]:
 
 def package_name(folder: str) -> str | None:
     """The <name> declared in folder/package.xml (the folder name when it cannot be read)."""
+    from xml.parsers import expat   # only when a workspace is scanned
     path = os.path.join(folder, "package.xml")
     parser = expat.ParserCreate()
     state: dict[str, object] = {"depth": 0, "in_name": False, "name": []}
