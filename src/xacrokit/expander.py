@@ -6,7 +6,8 @@ minidom lists in place, so no sibling list is ever re-scanned (the reference's q
 
 from __future__ import annotations
 
-import ast
+import keyword
+import unicodedata
 import os
 import re
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
@@ -640,14 +641,10 @@ def _visible_macros(macros: Scope) -> list[tuple[str, Any]]:
 
 def is_valid_name(name: Any) -> bool:
     """A property name must be a plain Python identifier (not a keyword; as ast sees it)."""
-    if not isinstance(name, str):
+    if not isinstance(name, str) or not name.isidentifier() or keyword.iskeyword(name):
         return False
-    try:
-        tree = ast.parse(name)
-    except SyntaxError:
-        return False
-    return (len(tree.body) == 1 and isinstance(tree.body[0], ast.Expr)
-            and isinstance(tree.body[0].value, ast.Name) and tree.body[0].value.id == name)
+    # Python reads identifiers NFKC-normalised: 'ﬁ' would name 'fi', which xacro refuses
+    return name.isascii() or unicodedata.normalize("NFKC", name) == name
 
 
 def _param_hint(macro: Macro, attr: str) -> str:

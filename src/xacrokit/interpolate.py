@@ -20,6 +20,45 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     """
     if "$" not in text:
         return text
+    plan = ctx.plans.get(text)
+    if plan is None:
+        plan = ctx.plans[text] = _plan(text)
+    if plan is _GENERAL:
+        return _eval_tokens(text, scope, ctx)
+    if type(plan) is tuple:   # a lone ${expr}: its value, typed
+        return _evaluate(plan[0], plan[1], scope, ctx)
+    return "".join([part if type(part) is str else str(_evaluate(part[0], part[1], scope, ctx))
+                    for part in plan])
+
+
+_GENERAL = object()   # a plan: evaluate token by token (nested $, $(...), invalid text)
+
+
+def _plan(text: str) -> Any:
+    """How to evaluate `text` quickly when it is plain text and `${}`s with nothing nested.
+
+    A tuple (compiled, token) for a lone expression, a list of strings and such tuples for a
+    mix, or _GENERAL. Only texts whose expressions compile get a plan, so errors (which the
+    general path reports) are unchanged.
+    """
+    tokens = lex(text)
+    parts: list[Any] = []
+    for token in tokens:
+        if token.kind == TEXT or token.kind == ESCAPE:
+            parts.append(token.value)
+        elif token.kind == EXPR and "$" not in token.value:
+            try:
+                parts.append((compile_expression(token.value), token))
+            except ExpressionError:
+                return _GENERAL
+        else:
+            return _GENERAL
+    if len(parts) == 1 and type(parts[0]) is tuple:
+        return parts[0]
+    return parts
+
+
+def _eval_tokens(text: str, scope: Any, ctx: Any) -> Any:
     tokens = lex(text)
     if tokens[-1].kind == INVALID:
         # The reference lexes one token ahead, so it fails before evaluating the token
@@ -77,6 +116,11 @@ def _eval_expression(token: Token, scope: Any, ctx: Any) -> Any:
         else:
             _mark(err, token)
         raise err from None
+    return _evaluate(compiled, token, scope, ctx)
+
+
+def _evaluate(compiled: Any, token: Token, scope: Any, ctx: Any) -> Any:
+    """Run a compiled expression; its failures become XacroErrors marked at `token`."""
     try:
         return ctx.policy.evaluate(compiled, scope)
     except XacroError as err:
