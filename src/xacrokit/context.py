@@ -102,6 +102,7 @@ class Context:
         self.property_depth = 0
         self.scope_owners: dict[str, int] = {}   # see symbols.Scope: lookup shortcuts
         self.scope_fills = 0
+        self.real_paths: dict[str, str] = {}   # include name -> real path (cycle checks)
         self.plans: dict[str, Any] = {}   # text -> how to evaluate it (interpolate.eval_text)
         self.max_collection = options.max_collection
         self.globals = build_globals(self)

@@ -369,13 +369,20 @@ class Expander:
 
     def _check_cycle(self, filename: str, node: Element) -> None:
         ctx = self.ctx
-        target = os.path.realpath(ctx.open_path(filename))
+        target = self.real_path(filename)
         chain = [f for f in ctx.filestack if f is not None]
-        real = [os.path.realpath(ctx.open_path(f)) for f in chain]
+        real = [self.real_path(f) for f in chain]
         if target in real:
             cycle = chain[real.index(target):] + [filename]
             fail(f"file includes itself: {' -> '.join(cycle)}", self.at(node, "filename"), stack=ctx.frame,
                  hint="remove the include, or guard it so it is not included again")
+
+    def real_path(self, filename: str) -> str:
+        """The file's real path (symlinks resolved), remembered: the include chain asks often."""
+        known = self.ctx.real_paths.get(filename)
+        if known is None:
+            known = self.ctx.real_paths[filename] = os.path.realpath(self.ctx.open_path(filename))
+        return known
 
     def dynamic_call(self, node: Element, container: Element, macros: Scope, symbols: Scope,
                      has_next: bool) -> None:

@@ -116,8 +116,9 @@ class _Builder:
                 pending_ns.clear()
             if attributes:
                 for i in range(0, len(attributes), 2):
-                    attrs[_qualified(attributes[i])] = attributes[i + 1]
-            element = Element(_qualified(name), attrs, [],
+                    key = attributes[i]
+                    attrs[key if " " not in key else _qualified(key)] = attributes[i + 1]
+            element = Element(name if " " not in name else _qualified(name), attrs, [],
                               Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1))
             stack[-1].append(element)
             if self.root is None and len(stack) == 1:
@@ -132,6 +133,7 @@ class _Builder:
 
         def characters(data: str) -> None:
             children = stack[-1]
+            # the position is inlined (not self._here()): this runs for every text node
             if cdata[0]:
                 if cdata[1] and children[-1].kind == CDATA:
                     children[-1].data += data
@@ -141,9 +143,10 @@ class _Builder:
             elif children and children[-1].kind == TEXT:
                 last = children[-1]
                 last.data += data
-                last.pos = self._here()
+                last.pos = Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
             else:
-                children.append(Text(data, self._here()))
+                children.append(Text(data, Pos(source, parser.CurrentLineNumber,
+                                               parser.CurrentColumnNumber + 1)))
 
         def comment(data: str) -> None:
             stack[-1].append(Comment(data, self._here()))
