@@ -1,2 +1,0 @@
-<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
-<xacro:include filename="nothere.xacro"/></robot>
