@@ -11,8 +11,13 @@ shadow them.
 from __future__ import annotations
 
 import ast
+import keyword
 import types
 from functools import lru_cache
+
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    from typing import Any
 
 ALLOWED_NODES: frozenset[type] = frozenset({
     ast.Expression, ast.BoolOp, ast.BinOp, ast.UnaryOp, ast.Lambda, ast.IfExp, ast.Dict, ast.Set,
@@ -60,6 +65,10 @@ class Compiled:
 def compile_expression(source: str) -> Compiled:
     """Parse, check and compile one expression (pure, hence memoised)."""
     text = source.strip()
+    if (text.isidentifier() and text.isascii() and not text.startswith("_")
+            and not keyword.iskeyword(text)):
+        # a lone name, the most common expression: nothing to check or rewrite
+        return Compiled(text, compile(text, "<expression>", "eval"), False)
     lead = len(source) - len(source.lstrip())
     try:
         tree = ast.parse(text, "<expression>", mode="eval")
@@ -70,24 +79,33 @@ def compile_expression(source: str) -> Compiled:
         raise ExpressionError(f"invalid syntax: {exc.msg}", offset, 1, _syntax_hint(text)) from None
     except (ValueError, MemoryError, RecursionError) as exc:
         raise ExpressionError(f"invalid expression: {exc}") from None
+    rewriter = _Rewriter()
     try:
-        _check(tree)
+        body = rewriter.visit(tree.body)
     except ExpressionError as exc:
         if exc.offset is not None:
             exc.offset += lead
         raise
-    rewriter = _Rewriter()
-    body = rewriter.visit(tree.body)
+    except RecursionError:
+        raise ExpressionError("invalid expression: it is nested too deeply") from None
     if not rewriter.guarded:
-        return Compiled(text, compile(ast.fix_missing_locations(ast.Expression(body)),
-                                      "<expression>", "eval"), False)
-    params = [ast.arg(arg=name) for name in HELPERS]
-    wrapper = ast.Expression(ast.Lambda(
+        return Compiled(text, compile(ast.Expression(body), "<expression>", "eval"), False)
+    params = [_located(ast.arg(arg=name), body) for name in HELPERS]
+    wrapper = ast.Expression(_located(ast.Lambda(
         args=ast.arguments(posonlyargs=[], args=params, kwonlyargs=[], kw_defaults=[], defaults=[]),
-        body=body))
-    module = compile(ast.fix_missing_locations(wrapper), "<expression>", "eval")
+        body=body), body))
+    module = compile(wrapper, "<expression>", "eval")
     lambda_code = next(c for c in module.co_consts if isinstance(c, types.CodeType))
     return Compiled(text, lambda_code, True, rewriter.stores)
+
+
+def _located(node: Any, ref: ast.AST) -> Any:
+    """`node` with `ref`'s position (ast.fix_missing_locations' work, for one new node)."""
+    node.lineno = getattr(ref, "lineno", 1)
+    node.col_offset = getattr(ref, "col_offset", 0)
+    node.end_lineno = getattr(ref, "end_lineno", node.lineno)
+    node.end_col_offset = getattr(ref, "end_col_offset", node.col_offset)
+    return node
 
 
 def _syntax_hint(text: str) -> str | None:
@@ -101,20 +119,23 @@ def _syntax_hint(text: str) -> str | None:
     return None
 
 
-def _check(tree: ast.AST) -> None:
-    for node in ast.walk(tree):
-        if type(node) not in ALLOWED_NODES:
-            raise ExpressionError(f"{_describe(node)} is not allowed in expressions",
-                                  getattr(node, "col_offset", None))
-        if isinstance(node, ast.Name) and node.id.startswith("__"):
-            raise ExpressionError(f"Use of invalid name(s): {node.id}", node.col_offset, len(node.id))
-        if isinstance(node, ast.Name) and node.id.startswith("_xk_"):
-            raise ExpressionError(f"the name '{node.id}' is reserved", node.col_offset, len(node.id))
-        if isinstance(node, ast.Attribute) and node.attr.startswith("_"):
-            raise ExpressionError(f"access to attribute '{node.attr}' is not allowed",
-                                  getattr(node, "end_col_offset", node.col_offset))
-        if isinstance(node, ast.arg) and node.arg.startswith("_xk_"):
-            raise ExpressionError(f"the name '{node.arg}' is reserved", node.col_offset)
+def _check_node(node: ast.AST) -> None:
+    """Refuse a node the sandbox does not allow (every node of the tree passes here once)."""
+    kind = type(node)
+    if kind not in ALLOWED_NODES:
+        raise ExpressionError(f"{_describe(node)} is not allowed in expressions",
+                              getattr(node, "col_offset", None))
+    if kind is ast.Name:
+        name = node.id
+        if name.startswith("__"):
+            raise ExpressionError(f"Use of invalid name(s): {name}", node.col_offset, len(name))
+        if name.startswith("_xk_"):
+            raise ExpressionError(f"the name '{name}' is reserved", node.col_offset, len(name))
+    elif kind is ast.Attribute and node.attr.startswith("_"):
+        raise ExpressionError(f"access to attribute '{node.attr}' is not allowed",
+                              getattr(node, "end_col_offset", node.col_offset))
+    elif kind is ast.arg and node.arg.startswith("_xk_"):
+        raise ExpressionError(f"the name '{node.arg}' is reserved", node.col_offset)
 
 
 def _describe(node: ast.AST) -> str:
@@ -123,57 +144,89 @@ def _describe(node: ast.AST) -> str:
     return names.get(type(node), f"the construct {type(node).__name__}")
 
 
-class _Rewriter(ast.NodeTransformer):
-    """Route attribute loads, calls and unbounded operators through the choke-point functions."""
+def _is_number(node: ast.AST, kinds: tuple[type, ...] = (int, float)) -> bool:
+    return type(node) is ast.Constant and type(node.value) in kinds
+
+
+class _Rewriter:
+    """One pass over the tree: check every node, and route attribute loads, calls and the
+    operators that can allocate without bound through the choke-point functions."""
 
     def __init__(self) -> None:
         self.guarded = False
         self.stores = False
+        self.special = {ast.NamedExpr: self.visit_NamedExpr, ast.Attribute: self.visit_Attribute,
+                        ast.Call: self.visit_Call, ast.BinOp: self.visit_BinOp,
+                        ast.comprehension: self.visit_comprehension,
+                        ast.FormattedValue: self.visit_FormattedValue}
+
+    def visit(self, node: Any) -> Any:
+        _check_node(node)
+        special = self.special.get(type(node))
+        if special is not None:
+            return special(node)
+        self.generic_visit(node)
+        return node
+
+    def generic_visit(self, node: ast.AST) -> None:
+        for field in node._fields:
+            value = getattr(node, field, None)
+            if type(value) is list:
+                for index, item in enumerate(value):
+                    if isinstance(item, ast.AST):
+                        value[index] = self.visit(item)
+            elif isinstance(value, ast.AST):
+                setattr(node, field, self.visit(value))
+
+    def _call(self, helper: str, args: list, ref: ast.AST, keywords: list | None = None) -> ast.Call:
+        self.guarded = True
+        func = _located(ast.Name(id=helper, ctx=ast.Load()), ref)
+        return _located(ast.Call(func=func, args=args, keywords=keywords or []), ref)
 
     def visit_NamedExpr(self, node: ast.NamedExpr) -> ast.AST:
         self.stores = True
+        _check_node(node.target)
         value = self.visit(node.value)
-        return ast.copy_location(
-            ast.Call(func=self._helper(_STORE), args=[ast.Constant(node.target.id), value],
-                     keywords=[]), node)
-
-    def _helper(self, name: str) -> ast.Name:
-        self.guarded = True
-        return ast.Name(id=name, ctx=ast.Load())
+        return self._call(_STORE, [_located(ast.Constant(node.target.id), node), value], node)
 
     def visit_Attribute(self, node: ast.Attribute) -> ast.AST:
         value = self.visit(node.value)
-        return ast.copy_location(
-            ast.Call(func=self._helper(_ATTR), args=[value, ast.Constant(node.attr)], keywords=[]),
-            node)
+        return self._call(_ATTR, [value, _located(ast.Constant(node.attr), node)], node)
 
     def visit_Call(self, node: ast.Call) -> ast.AST:
         func = self.visit(node.func)
         args = [self.visit(a) for a in node.args]
         keywords = [self.visit(k) for k in node.keywords]
-        return ast.copy_location(
-            ast.Call(func=self._helper(_CALL), args=[func, *args], keywords=keywords), node)
+        return self._call(_CALL, [func, *args], node, keywords)
 
     def visit_BinOp(self, node: ast.BinOp) -> ast.AST:
+        _check_node(node.op)
         left, right = self.visit(node.left), self.visit(node.right)
-        symbol = _GUARDED_OPS.get(type(node.op))
+        op = type(node.op)
+        symbol = _GUARDED_OPS.get(op)
+        # With a number on one side these cannot build anything big: `x + 1` and `x * 0.5`
+        # compute (or raise TypeError); a float neither repeats a sequence nor grows an integer.
+        if symbol is not None and (
+                (op is ast.Add and (_is_number(left) or _is_number(right)))
+                or (op in (ast.Mult, ast.Pow)
+                    and (_is_number(left, (float,)) or _is_number(right, (float,))))):
+            symbol = None
         if symbol is None:
             node.left, node.right = left, right
             return node
-        return ast.copy_location(
-            ast.Call(func=self._helper(_BINOP), args=[ast.Constant(symbol), left, right],
-                     keywords=[]), node)
+        return self._call(_BINOP, [_located(ast.Constant(symbol), node), left, right], node)
 
     def visit_comprehension(self, node: ast.comprehension) -> ast.AST:
         # Every step of every comprehension is counted, so nested loops cannot run unbounded.
         self.generic_visit(node)
-        node.ifs.insert(0, ast.Call(func=self._helper(_TICK), args=[], keywords=[]))
+        node.ifs.insert(0, self._call(_TICK, [], node.iter))
         return node
 
     def visit_FormattedValue(self, node: ast.FormattedValue) -> ast.AST:
         # f"{x:{width}}": the width is checked before anything is allocated.
         self.generic_visit(node)
-        spec = node.format_spec if node.format_spec is not None else ast.Constant("")
-        call = ast.Call(func=self._helper(_FORMAT),
-                        args=[node.value, ast.Constant(node.conversion), spec], keywords=[])
-        return ast.copy_location(ast.FormattedValue(value=call, conversion=-1, format_spec=None), node)
+        spec = node.format_spec if node.format_spec is not None else _located(ast.Constant(""), node)
+        conversion = _located(ast.Constant(node.conversion), node)
+        call = self._call(_FORMAT, [node.value, conversion, spec], node)
+        return _located(ast.FormattedValue(value=call, conversion=-1, format_spec=None), node)
+
