@@ -5,7 +5,7 @@ REF := .venv-ref
 BIN := $(VENV)/bin
 EXAMPLE := examples/gurdy/robot/gurdy.urdf.xacro
 
-.PHONY: demo test venv test-deps reference clean
+.PHONY: demo test venv test-deps reference view-assets maybe-view-assets bench fuzz clean
 
 demo: $(VENV)/.installed
 	@mkdir -p build
@@ -34,8 +34,31 @@ $(REF)/.installed:
 	$(REF)/bin/pip install --quiet --disable-pip-version-check xacro==2.1.1 ros-ament-index-python pyyaml
 	@touch $@
 
-test: test-deps reference
+# The 3D viewer's bundle (three.js, urdf-loader; built from web/ with npm, never committed).
+# `make test` builds it when npm is available; the browser tests skip without it.
+VIEW_BUNDLE := src/xacrokit/viewer_assets/viewer.js
+
+view-assets: $(VIEW_BUNDLE)
+
+$(VIEW_BUNDLE): web/package.json web/package-lock.json $(wildcard web/src/*) web/build.mjs
+	cd web && npm ci --no-audit --no-fund && npm run build
+
+maybe-view-assets:
+	@if command -v npm >/dev/null 2>&1; then $(MAKE) --no-print-directory view-assets; \
+	else echo "npm not found: the viewer bundle is not built, its browser tests will skip"; fi
+
+test: test-deps reference maybe-view-assets
 	$(BIN)/python -m pytest
+
+# Benchmarks against the reference (not part of `make test`; needs the reference venv).
+bench: test-deps reference
+	$(BIN)/pip install --quiet --disable-pip-version-check lxml
+	$(BIN)/python -m compileall -q src
+	$(BIN)/python bench/run.py
+
+# A longer fuzzing run than the bounded one in `make test`.
+fuzz: test-deps
+	XACROKIT_FUZZ=long $(BIN)/python -m pytest -q tests/fuzz
 
 clean:
 	rm -rf build .cache .pytest_cache
