@@ -178,6 +178,10 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
 def finish_output(text: str, output: str | None, stdout: TextIO, stderr: TextIO) -> int:
     try:
         write_output(text, output, stdout)
+    except UnicodeEncodeError as exc:
+        stderr.write(f"error: the output contains a character that cannot be written as UTF-8 "
+                     f"({exc.object[exc.start:exc.end]!a} at offset {exc.start})\n")
+        return EXIT_ERROR
     except OSError as exc:
         stderr.write(f"error: Failed to open output: cannot write {output}: "
                      f"{exc.strerror or exc}" + (f" ({exc.filename})" if exc.filename else "") + "\n")

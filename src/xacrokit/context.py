@@ -6,6 +6,7 @@ All state of one run lives here and is passed down explicitly; nothing is kept a
 from __future__ import annotations
 
 import os
+import stat
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable, Mapping
@@ -14,7 +15,7 @@ from . import yamlio
 from .dom import Document, Marker
 from .errors import Diagnostic, XacroError, did_you_mean, fail
 from .expressions import ExpressionError, compile_expression
-from .sandbox import Limits, Policy
+from .sandbox import Limits, Policy, SandboxError
 from .interpolate import eval_text
 from .loader import parse_file
 from .namespace import Namespace, build_globals, exposed_callables
@@ -25,6 +26,9 @@ from .yamlio import YamlDict, YamlList
 
 if TYPE_CHECKING:
     Reporter = Callable[[Diagnostic], None]
+
+
+MAX_DIAGNOSTICS = 10_000
 
 
 class Options:
@@ -102,6 +106,9 @@ class Context:
         self.property_depth = 0
         self.scope_owners: dict[str, int] = {}   # see symbols.Scope: lookup shortcuts
         self.scope_fills = 0
+        self.diagnostics = 0
+        self.diagnostic_chars = 0
+        self.empty_builtins: dict[str, Any] = {}   # every scope's __builtins__ (one per run)
         self.real_paths: dict[str, str] = {}   # include name -> real path (cycle checks)
         self.plans: dict[str, Any] = {}   # text -> how to evaluate it (interpolate.eval_text)
         self.max_collection = options.max_collection
@@ -118,6 +125,15 @@ class Context:
     def eval_text(self, text: str, scope: Scope) -> Any:
         return eval_text(text, scope, self)
 
+    def text(self, value: Any) -> str:
+        """An evaluated value as output text; refused (located by the caller) when too big."""
+        if type(value) is str:
+            return value
+        try:
+            return self.policy.text(value)
+        except SandboxError as exc:
+            fail(str(exc))
+
     def new_scope(self, parent: Scope | dict | None = None, namespace: bool = False) -> Scope:
         return Scope(parent if parent is not None else self.globals, self, namespace)
 
@@ -125,15 +141,26 @@ class Context:
 
     def warn(self, message: str, pos: Pos | None = None, hint: str | None = None) -> None:
         if self.verbosity > 0:
-            self.reporter(Diagnostic("warning", message, pos or self.here, self.frame, hint))
+            self.report(Diagnostic("warning", message, pos or self.here, self.frame, hint))
 
     def user_message(self, severity: str, parts: tuple[Any, ...], location: bool) -> None:
         if severity != "message" and self.verbosity == 0:
             return
-        text = " ".join(str(p) for p in parts)
+        text = " ".join(self.text(p) for p in parts)
         pos = self.here if location else None
         stack = self.frame if location else None
-        self.reporter(Diagnostic(severity, text, pos, stack))
+        self.report(Diagnostic(severity, text, pos, stack))
+
+    def report(self, diagnostic: Diagnostic) -> None:
+        """Hand a diagnostic on; their number and total size are bounded like the output's."""
+        self.diagnostics += 1
+        self.diagnostic_chars += len(diagnostic.message)
+        limit = self.options.max_output_bytes
+        if self.diagnostics > MAX_DIAGNOSTICS or self.diagnostic_chars > limit:
+            fail(f"the document prints more than {MAX_DIAGNOSTICS} warnings and messages or more "
+                 f"than {limit} characters of them", self.here, stack=self.frame,
+                 hint="a message or deprecated call inside a loop? (--max-output-bytes)")
+        self.reporter(diagnostic)
 
     def print_location(self) -> None:
         self.reporter(Diagnostic("note", "current location", self.here, self.frame))
@@ -180,6 +207,7 @@ class Context:
         path = self.open_path(filename)
         if self.guard is not None:
             self.guard.check(path, filename)
+        check_readable(path, filename)
         document = self.documents.get(path)
         if document is None:
             document = parse_file(path, filename, self.frame, self.options.record)
@@ -190,6 +218,7 @@ class Context:
         path = self.abs_filename(str(filename))
         if self.guard is not None:
             self.guard.check(path, path)
+        check_readable(path, path)
         try:
             with open(path, "rb") as handle:
                 raw = handle.read()
@@ -319,6 +348,19 @@ class Context:
         target.extend(source)
         if self.marker_list is source:
             self.marker_list = target
+
+
+def check_readable(path: str, shown: str) -> None:
+    """An included or loaded file must be a regular file: a device or a FIFO would never end."""
+    if "\0" in path:
+        fail(f"the file name '{shown}' contains a NUL character")
+    try:
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):
+        return   # opening it reports the problem in the usual words
+    if not stat.S_ISREG(mode):
+        fail(f"cannot read '{shown}': not a regular file",
+             hint="includes and YAML files must be ordinary files, not devices, pipes or folders")
 
 
 def _arg_text(value: Any) -> str:

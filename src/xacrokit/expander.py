@@ -63,7 +63,7 @@ class Expander:
                 continue
             if "$" in value:
                 try:
-                    value = str(ctx.eval_text(value, symbols))
+                    value = ctx.text(ctx.eval_text(value, symbols))
                 except XacroError as err:
                     raise self._locate(err, node, name)
             attrs[name] = value
@@ -93,7 +93,7 @@ class Expander:
                 if "$" in data:
                     ctx.here = node.pos
                     try:
-                        data = str(ctx.eval_text(data, symbols))
+                        data = ctx.text(ctx.eval_text(data, symbols))
                     except XacroError as err:
                         raise self._locate_text(err, node)
                     node = Text(data, node.pos)
@@ -107,7 +107,7 @@ class Expander:
                 elif eval_comments and "$" in data:
                     ctx.here = node.pos
                     try:
-                        out.append(Comment(str(ctx.eval_text(data, symbols)), node.pos))
+                        out.append(Comment(ctx.text(ctx.eval_text(data, symbols)), node.pos))
                     except XacroError as err:
                         raise self._locate_text(err, node)
                 else:

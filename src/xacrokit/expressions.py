@@ -190,6 +190,9 @@ class _Rewriter:
         return self._call(_STORE, [_located(ast.Constant(node.target.id), node), value], node)
 
     def visit_Attribute(self, node: ast.Attribute) -> ast.AST:
+        if type(node.ctx) is not ast.Load:
+            raise ExpressionError("assigning to an attribute is not allowed in expressions",
+                                  node.col_offset)
         value = self.visit(node.value)
         return self._call(_ATTR, [value, _located(ast.Constant(node.attr), node)], node)
 

@@ -27,8 +27,19 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
         return _eval_tokens(text, scope, ctx)
     if type(plan) is tuple:   # a lone ${expr}: its value, typed
         return _evaluate(plan[0], plan[1], scope, ctx)
-    return "".join([part if type(part) is str else str(_evaluate(part[0], part[1], scope, ctx))
-                    for part in plan])
+    text_of = ctx.text
+    return _joined([part if type(part) is str else text_of(_evaluate(part[0], part[1], scope, ctx))
+                    for part in plan], ctx)
+
+
+def _joined(pieces: list[str], ctx: Any) -> str:
+    """The pieces of a text joined, refused first if the result would be over the string limit."""
+    limit = ctx.policy.limits.max_string
+    if len(pieces) > 1 and sum(map(len, pieces)) > limit:
+        raise XacroError(f"the text would be {sum(map(len, pieces))} characters long, over the "
+                         f"limit of {limit} (--max-string-length)",
+                         hint="a property that repeats another one doubles in size at every step")
+    return "".join(pieces)
 
 
 _GENERAL = object()   # a plan: evaluate token by token (nested $, $(...), invalid text)
@@ -74,7 +85,7 @@ def _eval_tokens(text: str, scope: Any, ctx: Any) -> Any:
         raise err
     if len(tokens) == 1:
         return _eval_token(tokens[0], scope, ctx)
-    return "".join([str(_eval_token(t, scope, ctx)) for t in tokens])
+    return _joined([ctx.text(_eval_token(t, scope, ctx)) for t in tokens], ctx)
 
 
 def _eval_token(token: Token, scope: Any, ctx: Any) -> Any:

@@ -9,7 +9,7 @@ if TYPE_CHECKING:
     from typing import Any, Callable
 
 from .errors import fail
-from .sandbox import SandboxError, checked_math, trusted
+from .sandbox import SandboxError, checked_math, checked_round, trusted
 from .yamlio import YamlDict
 
 # Exposed directly for years by xacro, and also inside `python.`.
@@ -54,7 +54,9 @@ if TYPE_CHECKING:
 
 def tokenize(text: str, sep: str = ",; ", skip_empty: bool = True) -> list[str]:
     """Split text at any of the separator characters (xacro.tokenize)."""
-    parts = re.split("[{}]".format(sep), text)
+    # each separator character stands for itself (a class built from raw user text could be
+    # made to backtrack without end)
+    parts = re.split("[" + "".join(re.escape(c) for c in sep) + "]", text) if sep else [text]
     return [p for p in parts if p] if skip_empty else parts
 
 
@@ -82,6 +84,8 @@ def build_globals(host: Host) -> dict[str, Any]:
     python["sorted"] = sorted
     symbols.update({name: getattr(builtins, name) for name in DIRECT_BUILTINS})
     symbols["sorted"] = deprecated(sorted, "sorted", "python")
+    symbols["sorted"].xacro_key_caller = True   # it calls key= itself: the sandbox guards that
+    python["round"] = symbols["round"] = checked_round
     symbols["range"] = deprecated(checked_range, "range", "python")
     symbols["python"] = python
 

@@ -32,6 +32,13 @@ _NUMBERS = (int, float, bool, complex)
 _CONSUMERS = frozenset(id(f) for f in (sorted, list, tuple, set, frozenset, sum, min, max, any,
                                        all, dict, enumerate, zip, reversed, map, filter))
 _FORMAT_NUMBER = re.compile(r"\d+")
+_TEXTS = (str, bytes)
+_CONTAINERS = (list, tuple, set, frozenset, dict)
+# functions that call a `key=` function themselves (list.sort is recognised by name and owner)
+_KEY_CALLERS = frozenset(id(f) for f in (sorted, min, max))
+MAX_CALL_DEPTH = 1000       # lambdas calling lambdas: Python's own default recursion limit
+MAX_TEXT_NESTING = 1000     # str() of containers nested deeper is refused (its cost is quadratic)
+INT_TEXT_DIGITS = 4300      # Python's limit for writing an integer as text
 _INTERNAL_TYPES = frozenset({types.MappingProxyType, types.CodeType, types.FrameType,
                              types.TracebackType, types.CellType, types.ModuleType})
 
@@ -71,6 +78,7 @@ class Policy:
         self.namespace_types = namespace_types
         self.allowed_callables = callables or frozenset()
         self.work = 0
+        self.depth = 0
         self.formatter = _SandboxFormatter(self)
         self.helpers = (self.getattr, self.call, self.binop, _no_store, self.tick, self.format)
 
@@ -83,7 +91,59 @@ class Policy:
                 scope[name] = value
                 return value
             helpers = helpers[:3] + (store,) + helpers[4:]
-        return types.FunctionType(compiled.code, scope)(*helpers)
+        result = types.FunctionType(compiled.code, scope)(*helpers)
+        if type(result) is str and len(result) > self.limits.max_string:   # f-strings join unchecked
+            self._check_result(result)
+        return result
+
+    def text(self, value: Any) -> str:
+        """`str(value)` for the output, refused before it is built when it would be too big."""
+        if type(value) is str:
+            return value
+        self.check_text_size(value)
+        try:
+            return str(value)
+        except ValueError as exc:   # an integer over Python's digit limit
+            raise SandboxError(f"an integer with more than {INT_TEXT_DIGITS} digits cannot be "
+                               "written as text") from exc
+
+    def check_text_size(self, value: Any) -> None:
+        """Refuse str()/repr() of a value whose text would exceed the string limit, or whose
+        containers nest so deeply that building the text would take quadratic time."""
+        kind = type(value)
+        if kind is int:
+            if value.bit_length() > INT_TEXT_DIGITS * 3.32:
+                raise SandboxError(f"an integer with more than {INT_TEXT_DIGITS} digits cannot be "
+                                   "written as text")
+            return
+        if kind not in _CONTAINERS:
+            return
+        limit = self.limits.max_string
+        total = 0
+        stack = [(value, 1)]
+        while stack:
+            item, depth = stack.pop()
+            kind = type(item)
+            if kind in _TEXTS:
+                total += len(item) + 2
+            elif kind in _CONTAINERS:
+                if depth > MAX_TEXT_NESTING:
+                    raise SandboxError(f"str() of containers nested more than {MAX_TEXT_NESTING} "
+                                       "deep is not allowed")
+                total += 2 + 2 * len(item)
+                if total > limit:
+                    break
+                items = list(item.items()) if kind is dict else item
+                stack.extend((child, depth + 1) for child in items)
+            elif kind is int:
+                total += item.bit_length() // 3 + 1
+            else:
+                total += 24
+            if total > limit:
+                break
+        if total > limit:
+            raise SandboxError(f"str() of this value is not allowed: its text would be over "
+                               f"{limit} characters (--max-string-length)")
 
     # -- the work budget --------------------------------------------------------------------
 
@@ -134,22 +194,63 @@ class Policy:
             raise SandboxError("type() may only be called with one argument")
         if func is vars:
             raise SandboxError("vars() is not allowed")
+        if _made_by_sandbox(func):
+            return self._call_lambda(func, args, kwargs)
         if id(func) in _CONSUMERS:
             self.charge(sum(len(a) for a in args if hasattr(type(a), "__len__")))
             if (func is map or func is filter) and args:
                 # map/filter call their function themselves: it must pass the policy per call
                 args = (self._guarded(args[0]),) + args[1:]
-        if "key" in kwargs:
+            elif func is sum:
+                self._check_sum(args)
+        if "key" in kwargs and self._calls_key(func):
             # sorted/min/max/list.sort call their key function themselves
             kwargs["key"] = self._guarded(kwargs["key"])
         owner = getattr(func, "__self__", None)
-        if type(owner) is str:
+        if type(owner) in _TEXTS:
             args = self._check_string_method(owner, func.__name__, args)
+        elif (type(func) is types.MethodDescriptorType and func.__objclass__ in _TEXTS
+              and args and isinstance(args[0], func.__objclass__)):
+            # str.ljust(text, n): the unbound form gets the same checks
+            args = (args[0],) + self._check_string_method(args[0], func.__name__, args[1:])
+        elif owner is not None and type(owner) in (list, dict, set):
+            self.charge(sum(len(a) for a in args if hasattr(type(a), "__len__")))
+        if (func is str or func is repr) and args:
+            self.check_text_size(args[0])
         result = func(*args, **kwargs)
         self._check_result(result)
         if type(owner) in (list, dict, set) and len(owner) > self.limits.max_collection:
             raise SandboxError(f"a collection grew past {self.limits.max_collection} items (--max-collection)")
         return result
+
+    def _call_lambda(self, func: Any, args: tuple, kwargs: dict) -> Any:
+        """A lambda written in an expression: calls of calls are counted (runaway recursion)."""
+        self.depth += 1
+        try:
+            if self.depth > MAX_CALL_DEPTH:
+                raise SandboxError(f"expression functions call each other more than {MAX_CALL_DEPTH} "
+                                   "deep (runaway recursion?)")
+            return func(*args, **kwargs)
+        finally:
+            self.depth -= 1
+
+    @staticmethod
+    def _calls_key(func: Any) -> bool:
+        if id(func) in _KEY_CALLERS or getattr(func, "xacro_key_caller", False):
+            return True
+        return (type(func) is types.BuiltinMethodType and func.__name__ == "sort"
+                and type(func.__self__) is list)
+
+    def _check_sum(self, args: tuple) -> None:
+        """sum(lists, []) concatenates in C, each step copying everything so far."""
+        if len(args) < 2 or not isinstance(args[1], (list, tuple, str, bytes)):
+            return
+        items = args[0] if isinstance(args[0], (list, tuple)) else None
+        if items is None:
+            return
+        total = len(args[1]) + sum(len(i) for i in items if hasattr(type(i), "__len__"))
+        self._check_size(args[1], total, "sum() would build")
+        self.charge(total * max(len(items), 1) // 2)
 
     def _guarded(self, func: Any) -> Any:
         """`func`, or a wrapper that routes every call of it through `call` when a builtin calls it."""
@@ -183,13 +284,16 @@ class Policy:
         elif name == "expandtabs":
             tab = args[0] if args and isinstance(args[0], int) else 8
             size = len(text) + text.count("\t") * max(tab, 0)
-        elif name == "replace" and len(args) >= 2 and isinstance(args[1], str) and isinstance(args[0], str):
+        elif name == "replace" and len(args) >= 2 and isinstance(args[1], _TEXTS) and isinstance(args[0], _TEXTS):
             count = text.count(args[0]) if args[0] else len(text) + 1
             size = len(text) + count * max(len(args[1]) - len(args[0]), 0)
+        elif name == "translate" and args and isinstance(args[0], dict):
+            longest = max((len(v) for v in args[0].values() if isinstance(v, _TEXTS)), default=1)
+            size = len(text) * max(longest, 1)
         elif name == "join" and args:
             items = list(args[0])
             self.charge(len(items))
-            size = sum(len(i) for i in items if isinstance(i, str)) + len(text) * max(len(items) - 1, 0)
+            size = sum(len(i) for i in items if isinstance(i, _TEXTS)) + len(text) * max(len(items) - 1, 0)
             args = (items,) + args[1:]
         if size > limit:
             raise SandboxError(f"str.{name}() would build a string of {size} characters, over the "
@@ -201,7 +305,13 @@ class Policy:
         if kind in _INTERNAL_TYPES:
             # class dictionaries, code and frames lead to everything; no call may hand them out
             raise SandboxError(f"a {kind.__name__} object may not be used in expressions")
-        if kind is str and len(result) > self.limits.max_string:
+        if kind is int and result.bit_length() > self.limits.max_int_bits:
+            raise SandboxError(f"an integer of {result.bit_length()} bits exceeds the limit of "
+                               f"{self.limits.max_int_bits} bits (--max-int-bits)")
+        if kind is range and len(result) > self.limits.max_collection:
+            raise SandboxError(f"range of {len(result)} items exceeds the limit of "
+                               f"{self.limits.max_collection} (--max-collection)")
+        if kind in _TEXTS and len(result) > self.limits.max_string:
             raise SandboxError(f"a string of {len(result)} characters exceeds the limit of "
                                f"{self.limits.max_string} (--max-string-length)")
         if kind in (list, tuple, dict, set, frozenset) and len(result) > self.limits.max_collection:
@@ -239,7 +349,7 @@ class Policy:
                                        f"{limits.max_int_bits} bits (--max-int-bits)")
             return left << right
         if op == "%":
-            if isinstance(left, str):
+            if isinstance(left, _TEXTS):
                 self._check_printf(left, right)
                 result = left % right
                 self._check_result(result)
@@ -266,10 +376,16 @@ class Policy:
             raise SandboxError(f"{what} {size} items, over the limit of "
                                f"{self.limits.max_collection} (--max-collection)")
 
-    def _check_printf(self, fmt: str, args: Any) -> None:
+    def _check_printf(self, fmt: Any, args: Any) -> None:
         limit = self.limits.max_string
+        if isinstance(fmt, bytes):
+            fmt = fmt.decode("latin-1")
         numbers = [int(n) for n in _FORMAT_NUMBER.findall(fmt)]
         values = args if isinstance(args, tuple) else (args,)
+        estimate = len(fmt) + sum(len(v) if isinstance(v, _TEXTS) else 24 for v in values)
+        if estimate > limit:
+            raise SandboxError(f"%-formatting would build a string of about {estimate} characters, "
+                               f"over the limit of {limit} (--max-string-length)")
         if "*" in fmt:
             numbers += [v for v in values if type(v) is int]
         if any(n > limit for n in numbers):
@@ -279,6 +395,7 @@ class Policy:
     # -- f-strings --------------------------------------------------------------------------
 
     def format(self, value: Any, conversion: int, spec: str) -> str:
+        self.check_text_size(value)
         if conversion == 115:
             value = str(value)
         elif conversion == 114:
@@ -357,4 +474,39 @@ def checked_math() -> dict[str, Any]:
 
     for name in ("factorial", "comb", "perm"):
         names[name] = bounded(names[name], 5000)
+
+    def prod(iterable: Any, *, start: Any = 1) -> Any:
+        items = list(iterable)
+        if not all(type(i) in _NUMBER_TYPES for i in items + [start]):
+            raise SandboxError("math.prod() takes only numbers in expressions")
+        _check_bits(items + [start], "math.prod()")
+        return math.prod(items, start=start)
+
+    def lcm(*numbers: int) -> int:
+        _check_bits(list(numbers), "math.lcm()")
+        return math.lcm(*numbers)
+
+    names["prod"] = trusted(prod)
+    names["lcm"] = trusted(lcm)
     return names
+
+
+_NUMBER_TYPES = (int, float, bool, complex)
+_MATH_BITS = 1 << 16
+
+
+def _check_bits(numbers: list, what: str) -> None:
+    bits = sum(abs(n).bit_length() for n in numbers if type(n) is int)
+    if bits > _MATH_BITS:
+        raise SandboxError(f"{what} of numbers with {bits} bits in all is not allowed "
+                           f"(the limit is {_MATH_BITS})")
+
+
+def checked_round(number: Any, ndigits: Any = None) -> Any:
+    """round(), refusing digit counts whose power of ten alone would be enormous."""
+    if type(ndigits) is int and abs(ndigits) > 5000:
+        raise SandboxError(f"round() to {ndigits} digits is not allowed (at most 5000)")
+    return round(number) if ndigits is None else round(number, ndigits)
+
+
+checked_round.xacro_callable = True   # type: ignore[attr-defined]

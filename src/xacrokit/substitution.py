@@ -170,7 +170,7 @@ def evaluate(expression: str, host: Host) -> str:
         fail(f"{exc.message} in $(eval {expression})")
     names = _EvalNames(eval_functions(host), host)
     try:
-        return str(host.policy.evaluate(compiled, names))
+        return host.policy.text(host.policy.evaluate(compiled, names))
     except SandboxError as exc:
         fail(f"{exc} in $(eval {expression})")
     except XacroError:

@@ -10,7 +10,6 @@ from .errors import XacroError, fail
 from .locate import attribute_position
 
 _MISSING = object()
-NO_BUILTINS: dict[str, Any] = {}   # shared, never written: expressions see no Python builtins
 
 
 class Unevaluated:
@@ -73,7 +72,10 @@ class Scope(dict):
     def __init__(self, parent: Scope | dict | None = None, host: Host | None = None,
                  namespace: bool = False) -> None:
         dict.__init__(self)
-        dict.__setitem__(self, "__builtins__", NO_BUILTINS)
+        # empty builtins, one dict per run: a document that reaches it changes only itself
+        owner = host if host is not None else getattr(parent, "host", None)
+        empty = getattr(owner, "empty_builtins", None)
+        dict.__setitem__(self, "__builtins__", empty if empty is not None else {})
         if parent is None:
             parent = {}
         self.parent = parent

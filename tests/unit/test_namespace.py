@@ -73,7 +73,7 @@ def test_top_level_names(symbols: dict[str, Any]) -> None:
 
 
 @pytest.mark.parametrize("name", ["list", "dict", "map", "len", "str", "float", "int", "bool",
-                                  "min", "max", "round"])
+                                  "min", "max"])
 def test_direct_builtins_are_the_python_ones(symbols: dict[str, Any], name: str) -> None:
     """The builtins xacro exposed for years are the real functions (no warning wrapper)."""
     assert symbols[name] is getattr(builtins, name)
@@ -267,3 +267,14 @@ def test_namespace_missing_name_is_name_error() -> None:
 def test_namespace_repr_hides_contents() -> None:
     """repr shows only the size (it may be printed in messages)."""
     assert repr(Namespace({"a": 1, "b": 2})) == "<namespace with 2 names>"
+
+
+def test_round_is_bounded_but_rounds_like_python(symbols: dict[str, Any]) -> None:
+    """round() is the only direct builtin wrapped: its digit count is bounded (10**N is built)."""
+    rounded = symbols["round"]
+    assert symbols["python"]["round"] is rounded
+    assert rounded(2.675, 2) == round(2.675, 2)
+    assert rounded(1234, -2) == 1200
+    assert rounded(2.5) == 2 and type(rounded(2.5)) is int
+    with pytest.raises(SandboxError):
+        rounded(5, -10**9)
