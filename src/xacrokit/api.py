@@ -101,7 +101,7 @@ def _options(options: Options | None, root_dir: Any, settings: dict[str, Any]) -
     base = dict(vars(options)) if options else {}
     if not given.get("trusted", base.get("trusted", True)):
         for name, value in UNTRUSTED_LIMITS.items():
-            if name not in given and (options is None or getattr(options, name) == getattr(Options, name)):
+            if name not in given and (options is None or name not in vars(options)):
                 base[name] = value
     options = Options(**{**base, **given})
     if root_dir is not None:

@@ -121,6 +121,8 @@ def _inputs_unchanged(entry: dict[str, Any], environ: Mapping[str, str],
         if environ.get(name) != value:
             return False
     for path, recorded in entry["files"].items():
+        if type(path) is not str or type(recorded) is not str:
+            return False
         try:
             with open(path, "rb") as handle:
                 if digest(handle.read()) != recorded:

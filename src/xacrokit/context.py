@@ -52,7 +52,7 @@ class Options:
 
     def __init__(self, **settings: Any) -> None:
         for name, value in settings.items():
-            if not hasattr(Options, name) or name.startswith("_"):
+            if name not in Options.__annotations__:
                 raise TypeError(f"Options() got an unexpected keyword argument '{name}'")
             setattr(self, name, value)
 

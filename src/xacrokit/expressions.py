@@ -78,7 +78,7 @@ def compile_expression(source: str) -> Compiled:
             offset = lead + min(exc.offset - 1, len(text))
         raise ExpressionError(f"invalid syntax: {exc.msg}", offset, 1, _syntax_hint(text)) from None
     except (ValueError, MemoryError, RecursionError) as exc:
-        raise ExpressionError(f"invalid expression: {exc}") from None
+        raise ExpressionError(f"invalid expression: {str(exc) or 'it is too long or nested too deeply'}") from None
     rewriter = _Rewriter()
     try:
         body = rewriter.visit(tree.body)

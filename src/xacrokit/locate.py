@@ -10,6 +10,7 @@ TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any
 
+from .dom import COMMENT
 from .source import Pos, SourceFile
 
 _ENTITY = re.compile(r"&(#[0-9]+|#x[0-9a-fA-F]+|[A-Za-z_][\w.-]*);")
@@ -41,26 +42,50 @@ def raw_offset(raw: str, decoded_offset: int) -> int:
     return index
 
 
+def _tag_attributes(text: str, start: int, end: int) -> dict[str, tuple[int, int, int, int]]:
+    """The attributes of the start tag text[start:end]: name -> (name start, name end, value
+    start, value end), read as XML does, so a name inside another attribute's value is not one."""
+    found: dict[str, tuple[int, int, int, int]] = {}
+    index = start + 1
+    while index < end and not text[index].isspace() and text[index] not in "/>":
+        index += 1   # the tag name
+    while index < end:
+        while index < end and text[index].isspace():
+            index += 1
+        name_start = index
+        while index < end and not text[index].isspace() and text[index] not in "=/>":
+            index += 1
+        name_end = index
+        while index < end and text[index].isspace():
+            index += 1
+        if name_end == name_start or index >= end or text[index] != "=":
+            index = max(index, name_end) + 1
+            continue
+        index += 1
+        while index < end and text[index].isspace():
+            index += 1
+        if index >= end or text[index] not in "\"'":
+            continue
+        quote = text[index]
+        value_end = text.find(quote, index + 1, end + 1)
+        value_end = value_end if value_end >= 0 else end
+        found.setdefault(text[name_start:name_end], (name_start, name_end, index + 1, value_end))
+        index = value_end + 1
+    return found
+
+
 def attribute_value_span(source: SourceFile, element_pos: Pos, name: str) -> tuple[int, int] | None:
     """Start and end offsets of attribute `name`'s raw value in the start tag at `element_pos`."""
     start = source.offset(element_pos.line, element_pos.col)
-    end = tag_end(source.text, start)
-    found = re.compile(r"\s" + re.escape(name) + r"\s*=\s*([\"'])").search(source.text, start, end)
-    if not found:
-        return None
-    value_start = found.end()
-    value_end = source.text.find(found.group(1), value_start, end + 1)
-    return value_start, value_end if value_end >= 0 else end
+    found = _tag_attributes(source.text, start, tag_end(source.text, start)).get(name)
+    return (found[2], found[3]) if found else None
 
 
 def attribute_name_position(source: SourceFile, element_pos: Pos, name: str) -> Pos | None:
     """Where the name of attribute `name` is written in the start tag at `element_pos`."""
     start = source.offset(element_pos.line, element_pos.col)
-    end = tag_end(source.text, start)
-    found = re.compile(r"\s(" + re.escape(name) + r")\s*=").search(source.text, start, end)
-    if not found:
-        return None
-    return _span(source, found.start(1), found.end(1) - 1)
+    found = _tag_attributes(source.text, start, tag_end(source.text, start)).get(name)
+    return _span(source, found[0], found[1] - 1) if found else None
 
 
 def attribute_position(node: Any, attribute: str | None,
@@ -98,8 +123,19 @@ def text_position(node: Any, span: tuple[int, int | None] | None = None,
     if pos is None or pos.file is None:
         return pos
     source = pos.file
-    end = source.offset(pos.line, pos.col)
     data = getattr(node, "data", "")
+    if getattr(node, "kind", None) == COMMENT:
+        # a comment's position is where it starts ('<!--'), not where it ends
+        first = source.offset(pos.line, pos.col) + 4
+        if needle:
+            at = source.text.find(needle, first, first + 4 * len(data) + 64)
+            if at >= 0:
+                return _span(source, at, at + len(needle) - 1)
+        offset, length = span if span is not None else (0, None)
+        begin = first + offset
+        return _span(source, min(begin, len(source.text)),
+                     min(begin + length - 1, len(source.text)) if length else None)
+    end = source.offset(pos.line, pos.col)
     if needle:
         window_start = max(0, end - 4 * len(data) - 64)
         at = source.text.rfind(needle, window_start, end + len(needle))

@@ -1,0 +1,373 @@
+"""Unit tests for xacrokit.expressions: the AST whitelist, the rewrite into helpers, syntax errors."""
+
+from __future__ import annotations
+
+import ast
+import types
+from typing import Any
+
+import pytest
+
+from xacrokit.expressions import (ALLOWED_NODES, HELPERS, Compiled, ExpressionError,
+                                  compile_expression)
+
+
+class Recorder:
+    """Choke-point functions that log what the rewritten code routes through them."""
+
+    def __init__(self) -> None:
+        self.log: list[tuple[Any, ...]] = []
+        self.stored: dict[str, Any] = {}
+
+    def attr(self, obj: Any, name: str) -> Any:
+        self.log.append(("attr", name))
+        return getattr(obj, name)
+
+    def call(self, func: Any, *args: Any, **kwargs: Any) -> Any:
+        self.log.append(("call", getattr(func, "__name__", func)))
+        return func(*args, **kwargs)
+
+    def binop(self, op: str, left: Any, right: Any) -> Any:
+        self.log.append(("binop", op))
+        return {"**": lambda: left ** right, "*": lambda: left * right,
+                "<<": lambda: left << right, "+": lambda: left + right,
+                "%": lambda: left % right}[op]()
+
+    def store(self, name: str, value: Any) -> Any:
+        self.log.append(("store", name))
+        self.stored[name] = value
+        return value
+
+    def tick(self) -> bool:
+        self.log.append(("tick",))
+        return True
+
+    def format(self, value: Any, conversion: int, spec: str) -> str:
+        self.log.append(("format", conversion, spec))
+        if conversion == ord("r"):
+            value = repr(value)
+        return format(value, spec)
+
+    def helpers(self) -> tuple[Any, ...]:
+        return (self.attr, self.call, self.binop, self.store, self.tick, self.format)
+
+
+def run(source: str, **names: Any) -> tuple[Any, Recorder]:
+    """Compile `source` and run it with `names` as globals and the recording helpers."""
+    compiled = compile_expression(source)
+    recorder = Recorder()
+    scope: dict[str, Any] = {"__builtins__": {}, **names}
+    if compiled.guarded:
+        value = types.FunctionType(compiled.code, scope)(*recorder.helpers())
+    else:
+        value = eval(compiled.code, scope)  # noqa: S307 - compiled by the sandbox compiler
+    return value, recorder
+
+
+def refused(source: str) -> ExpressionError:
+    with pytest.raises(ExpressionError) as info:
+        compile_expression(source)
+    return info.value
+
+
+# -- what compiles ----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("source, names, expected", [
+    ("1 - 2", {}, -1),
+    ("a[1:3]", {"a": [0, 1, 2, 3]}, [1, 2]),
+    ("a if b else c", {"a": 1, "b": False, "c": 2}, 2),
+    ("not a and b or c", {"a": 0, "b": 5, "c": 9}, 5),
+    ("-a < b <= 3", {"a": 1, "b": 3}, True),
+    ("{**d, 'k': 2}", {"d": {"j": 1}}, {"j": 1, "k": 2}),
+    ("(lambda x, *r, y=2, **k: (x, r, y, k))(1, 5, z=3)", {}, (1, (5,), 2, {"z": 3})),
+    ("[*a, *b]", {"a": [1], "b": (2,)}, [1, 2]),
+    ("{x for x in a} | {9}", {"a": [1, 1]}, {1, 9}),
+    ("{k: v for k, v in d}", {"d": [(1, 2)]}, {1: 2}),
+    ("[x for *h, x in p]", {"p": [(1, 2, 3)]}, [3]),
+    ("7 // 2, 7 / 2, 2 ** 3, 1 << 2, 6 >> 1, 5 & 3, 5 | 2, 5 ^ 1, ~0", {},
+     (3, 3.5, 8, 4, 3, 1, 7, 4, -1)),
+    ("a is None, a is not None, 1 in b, 1 not in b", {"a": None, "b": [1]},
+     (True, False, True, False)),
+    ("...", {}, Ellipsis),
+    ("_single", {"_single": 4}, 4),    # one leading underscore is an ordinary name
+])
+def test_allowed_expressions_evaluate(source: str, names: dict[str, Any], expected: Any) -> None:
+    assert run(source, **names)[0] == expected
+
+
+def test_compiled_keeps_stripped_source() -> None:
+    compiled = compile_expression("  1 - 2 \n")
+    assert isinstance(compiled, Compiled)
+    assert compiled.source == "1 - 2"
+
+
+def test_plain_expression_is_not_guarded() -> None:
+    """Code with nothing to route is compiled as it is: no lambda, no helpers."""
+    compiled = compile_expression("a[0] - b / 2 < -c")
+    assert compiled.guarded is False and compiled.stores is False
+    assert compiled.code.co_name == "<module>"
+
+
+def test_guarded_expression_is_a_lambda_of_the_helpers() -> None:
+    """Guarded code is a lambda whose parameters are exactly the helpers, in order."""
+    compiled = compile_expression("a.b")
+    assert compiled.guarded is True
+    assert compiled.code.co_name == "<lambda>"
+    assert compiled.code.co_argcount == len(HELPERS)
+    assert compiled.code.co_varnames[:len(HELPERS)] == HELPERS
+    assert HELPERS == ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format")
+
+
+# -- the rewrite ---------------------------------------------------------------------------------
+
+def test_attribute_load_goes_through_attr_helper() -> None:
+    value, recorder = run("s.upper", s="ab")
+    assert value() == "AB"
+    assert recorder.log == [("attr", "upper")]
+
+
+def test_call_goes_through_call_helper() -> None:
+    value, recorder = run("s.upper()", s="ab")
+    assert value == "AB"
+    assert recorder.log == [("attr", "upper"), ("call", "upper")]
+
+
+def test_call_keeps_starred_and_keyword_arguments() -> None:
+    def f(*args: Any, **kwargs: Any) -> Any:
+        return args, kwargs
+    value, recorder = run("f(1, *a, k=2, **m)", f=f, a=[3], m={"z": 4})
+    assert value == ((1, 3), {"k": 2, "z": 4})
+    assert recorder.log == [("call", "f")]
+
+
+@pytest.mark.parametrize("source, op, expected", [
+    ("a ** b", "**", 8), ("a * b", "*", 6), ("a << b", "<<", 16), ("a + b", "+", 5),
+    ("a % b", "%", 2),
+])
+def test_unbounded_operators_go_through_binop(source: str, op: str, expected: int) -> None:
+    value, recorder = run(source, a=2, b=3)
+    assert value == expected
+    assert recorder.log == [("binop", op)]
+
+
+@pytest.mark.parametrize("source", ["a - b", "a / b", "a // b", "a >> b", "a & b", "a | b", "a ^ b"])
+def test_bounded_operators_are_left_alone(source: str) -> None:
+    assert compile_expression(source).guarded is False
+
+
+def test_nested_operators_rewritten_inside_out() -> None:
+    value, recorder = run("(a + b) * c.real", a=1, b=2, c=4)
+    assert value == 12
+    assert recorder.log == [("binop", "+"), ("attr", "real"), ("binop", "*")]
+
+
+def test_augmented_forms_inside_lambda_bodies_are_rewritten() -> None:
+    value, recorder = run("(lambda x: x * x)(3)")
+    assert value == 9
+    assert recorder.log == [("call", "<lambda>"), ("binop", "*")]
+
+
+def test_every_comprehension_step_ticks() -> None:
+    """A tick precedes the conditions of every generator, so nested loops are all counted."""
+    value, recorder = run("[x * 0 + y for x in a if x for y in b]", a=[0, 1, 2], b=[5, 6])
+    assert value == [5, 6, 5, 6]
+    assert recorder.log.count(("tick",)) == 3 + 2 * 2   # 3 outer steps, 2 inner for each truthy x
+
+
+@pytest.mark.parametrize("source", ["{x for x in a}", "{x: 1 for x in a}", "list(x for x in a)"])
+def test_all_comprehension_kinds_tick(source: str) -> None:
+    value, recorder = run(source, a=[1, 2], list=list)
+    assert recorder.log.count(("tick",)) == 2
+
+
+def test_formatted_values_go_through_format() -> None:
+    value, recorder = run("f'{x!r:>{w}}|{y}'", x="a", w=5, y=3)
+    assert value == "  'a'|3"
+    # the nested {w} of the spec is a formatted value too, formatted first
+    assert recorder.log == [("format", -1, ""), ("format", ord("r"), ">5"), ("format", -1, "")]
+
+
+def test_walrus_goes_through_store_and_marks_compiled() -> None:
+    compiled = compile_expression("(n := 2) + n")
+    assert compiled.guarded and compiled.stores
+    value, recorder = run("(n := 2) - 1")
+    assert value == 1
+    assert recorder.stored == {"n": 2}
+    assert ("store", "n") in recorder.log
+
+
+def test_expression_without_walrus_does_not_store() -> None:
+    assert compile_expression("a.b").stores is False
+
+
+# -- the whitelist: refused constructs -----------------------------------------------------------
+
+@pytest.mark.parametrize("source, message, offset", [
+    ("await x", "await is not allowed in expressions", 0),
+    ("(yield)", "yield is not allowed in expressions", 1),
+    ("(yield x)", "yield is not allowed in expressions", 1),
+    ("(yield from x)", "yield from is not allowed in expressions", 1),
+    ("  await x", "await is not allowed in expressions", 2),   # leading blanks counted
+])
+def test_refused_node_types(source: str, message: str, offset: int) -> None:
+    err = refused(source)
+    assert err.message == message
+    assert err.offset == offset
+
+
+def test_matrix_multiplication_is_refused() -> None:
+    err = refused("a @ b")
+    assert err.message == "the construct MatMult is not allowed in expressions"
+
+
+def test_whitelist_excludes_statement_and_async_nodes() -> None:
+    for node in (ast.Await, ast.Yield, ast.YieldFrom, ast.MatMult, ast.Import, ast.Assign,
+                 ast.Del, ast.Delete, ast.FunctionDef):
+        assert node not in ALLOWED_NODES
+    for node in (ast.Starred, ast.NamedExpr, ast.Lambda, ast.JoinedStr, ast.Attribute):
+        assert node in ALLOWED_NODES
+
+
+@pytest.mark.parametrize("source", ["import os", "from os import path", "x = 1", "del x",
+                                    "def f(): pass", "*a", "a, *b = c", "x += 1", "global x"])
+def test_statements_are_impossible_in_eval_mode(source: str) -> None:
+    """Imports, assignments and other statements are syntax errors, not refused nodes."""
+    assert refused(source).message.startswith("invalid syntax")
+
+
+@pytest.mark.parametrize("source, attr, offset", [
+    ("a._b", "_b", 4),
+    ("().__class__", "__class__", 12),   # the offset is the attribute's end (as in the golden output)
+    ("  x.y._z", "_z", 8),
+    ("f(a)._p.q", "_p", 7),
+])
+def test_private_attributes_refused(source: str, attr: str, offset: int) -> None:
+    err = refused(source)
+    assert err.message == f"access to attribute '{attr}' is not allowed"
+    assert err.offset == offset
+
+
+def test_private_attribute_inside_lambda_refused() -> None:
+    """Every depth is checked, including code that would only run later."""
+    assert refused("lambda o: o.__globals__").message == \
+        "access to attribute '__globals__' is not allowed"
+
+
+@pytest.mark.parametrize("source, name, offset", [
+    ("__import__('os')", "__import__", 0),
+    ("  __builtins__", "__builtins__", 2),
+    ("[__x for __x in a]", "__x", 1),
+    ("1 + __loader__", "__loader__", 4),
+    ("(__n := 1)", "__n", 1),
+])
+def test_dunder_names_refused(source: str, name: str, offset: int) -> None:
+    err = refused(source)
+    assert err.message == f"Use of invalid name(s): {name}"
+    assert (err.offset, err.length) == (offset, len(name))
+
+
+@pytest.mark.parametrize("source, name, offset", [
+    ("_xk_attr", "_xk_attr", 0),
+    ("x + _xk_call", "_xk_call", 4),
+    ("[1 for _xk_tick in a]", "_xk_tick", 7),
+    ("(_xk_store := 1)", "_xk_store", 1),
+])
+def test_helper_names_are_reserved(source: str, name: str, offset: int) -> None:
+    err = refused(source)
+    assert err.message == f"the name '{name}' is reserved"
+    assert err.offset == offset
+
+
+def test_helper_names_reserved_as_lambda_parameters() -> None:
+    """A lambda cannot shadow a helper for the code inside it."""
+    err = refused("lambda _xk_attr: 1")
+    assert err.message == "the name '_xk_attr' is reserved"
+    assert err.offset == 7
+
+
+def test_fullwidth_underscores_do_not_make_names() -> None:
+    """U+FF3F is not an identifier character, so it cannot normalise into '__'."""
+    assert refused("().＿＿class＿＿").message.startswith("invalid syntax: invalid character")
+
+
+# -- syntax errors ---------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("source, offset, hint", [
+    ("f(1", 1, "the parentheses do not balance: 1 '(' but 0 ')'"),
+    ("[1", 0, "the brackets do not balance: 1 '[' but 0 ']'"),
+    ("  [1", 2, "the brackets do not balance: 1 '[' but 0 ']'"),
+    ("f(1))", 4, "the parentheses do not balance: 1 '(' but 2 ')'"),
+    ("'abc", 0, "a string is not closed: check the quotes"),
+    ('"a" "b', 4, "a string is not closed: check the quotes"),
+    ("1 2", 2, None),
+    ("x = 1", 2, None),
+])
+def test_syntax_error_offset_and_hint(source: str, offset: int, hint: str | None) -> None:
+    err = refused(source)
+    assert err.message.startswith("invalid syntax: ")
+    assert err.offset == offset
+    assert err.length == 1
+    assert err.hint == hint
+
+
+def test_syntax_error_message_is_pythons() -> None:
+    assert refused("f(1").message == "invalid syntax: '(' was never closed"
+
+
+def test_syntax_error_offset_never_past_the_text() -> None:
+    for source in ("(", "a[", "'x", "f(a, "):
+        err = refused(source)
+        assert err.offset is None or err.offset <= len(source)
+
+
+def test_syntax_error_on_a_later_line_has_no_offset() -> None:
+    """An offset is only given for the first line (the text's columns are counted on it)."""
+    err = refused("(1 +\n)")
+    assert err.offset is None
+    assert err.message == "invalid syntax: invalid syntax"
+
+
+def test_too_deep_nesting_is_a_syntax_error() -> None:
+    err = refused("(" * 300 + ")" * 300)
+    assert err.message == "invalid syntax: too many nested parentheses"
+
+
+def test_null_byte_is_an_expression_error() -> None:
+    err = refused("1\x00")
+    assert "null bytes" in err.message
+
+
+def test_parser_exhaustion_has_a_message() -> None:
+    err = refused("-" * 200_000 + "1")
+    assert err.message.startswith("invalid expression: ")
+    assert err.message[len("invalid expression: "):].strip() != ""
+
+
+# -- memoisation -------------------------------------------------------------------------------------
+
+def test_compile_is_memoised() -> None:
+    """The same text gives the same Compiled object (it is a pure function of the text)."""
+    first = compile_expression("memo_probe + 1")
+    before = compile_expression.cache_info().hits
+    assert compile_expression("memo_probe + 1") is first
+    assert compile_expression.cache_info().hits == before + 1
+
+
+def test_memo_is_keyed_on_exact_text() -> None:
+    """Different spellings are compiled separately but agree."""
+    a = compile_expression("memo_probe2")
+    b = compile_expression(" memo_probe2 ")
+    assert a is not b
+    assert a.source == b.source == "memo_probe2"
+
+
+def test_errors_are_raised_again_each_time() -> None:
+    """A refused expression is refused on every call (failures are not cached as results)."""
+    for _ in range(2):
+        assert refused("a._memo").message == "access to attribute '_memo' is not allowed"
+
+
+def test_refusal_offsets_are_not_shifted_twice() -> None:
+    """The lead-blank adjustment is applied per call, not accumulated on a shared error."""
+    offsets = [refused("   a._q").offset for _ in range(3)]
+    assert offsets == [7, 7, 7]
