@@ -20,11 +20,12 @@ from pathlib import Path
 
 import pytest
 
-from support.runs import clean_env, run_ours
+from support.runs import clean_env, reference_available, run_ours, run_reference, tree_digest
 
 CASES = Path(__file__).resolve().parent
 UPDATE = os.environ.get("XACROKIT_UPDATE_GOLDENS") == "1"
 SENTINEL = "previous output, must survive\n"
+OURS_ONLY = ("--package", "--max-", "--untrusted", "--allow-dir")
 
 
 def discover() -> list[Path]:
@@ -50,3 +51,15 @@ def test_error_case(case: Path, tmp_path: Path) -> None:
     assert target.read_text() == SENTINEL, "the existing -o target was modified"
     assert sorted(p.name for p in target.parent.iterdir()) == ["robot.urdf"], "a temporary file was left"
     assert stderr == expected_file.read_text()
+
+
+@pytest.mark.skipif(not reference_available(), reason="reference venv .venv-ref not built (make test builds it)")
+@pytest.mark.parametrize("case", discover(), ids=lambda p: p.name)
+def test_reference_fails_too(case: Path) -> None:
+    """Every error case is an error for xacro 2.1.1 as well (our options aside: they are dropped)."""
+    spec = json.loads((case / "case.json").read_text())
+    args = [a for a in spec.get("args", []) if not a.startswith(OURS_ONLY)]
+    argv = [spec.get("entry", "robot.xacro"), *args]
+    env = clean_env(spec.get("env"))
+    reference = run_reference(argv, case / spec.get("cwd", "."), env, tree_digest(case))
+    assert reference.returncode != 0, f"xacro 2.1.1 accepts this case:\n{reference.stdout[:500]}"
