@@ -512,8 +512,8 @@ def summary(findings: Sequence[Finding]) -> tuple[int, int]:
 
 def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     """`xacrokit check FILE [name:=value ...]`: 0 clean, 1 errors (--strict: or warnings), 2 unreadable."""
-    from .cli import (EXIT_ERROR, EXIT_FINDINGS, EXIT_OK, diagnostic_printer, input_parser,
-                      parse_input_args, report_internal_error)
+    from .cli import (EXIT_ERROR, EXIT_FINDINGS, EXIT_OK, diagnostic_printer, guarded,
+                      input_parser, parse_input_args)
     parser = input_parser("xacrokit check", "Check the robot a xacro (or URDF) file describes: what "
                           "check_urdf rejects, plus physics mistakes, located in the xacro source.")
     parser.add_argument("--format", choices=["text", "json"], default="text",
@@ -525,20 +525,15 @@ def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     if options is None:
         return code
     from .api import expand_file
-    from .errors import InternalError, XacroError
-    try:
+
+    def work() -> tuple[Any, list[Finding]]:
         result = expand_file(options.input, mappings, packages=dict(options.package),
                              root_dir=options.root_dir, on_warning=diagnostic_printer(stderr))
-        findings = check_result(result, skip_meshes=options.skip_meshes)
-    except InternalError as err:
-        report_internal_error(stderr, err, 1)
+        return result, check_result(result, skip_meshes=options.skip_meshes)
+    ok, outcome = guarded(stderr, work)
+    if not ok:
         return EXIT_ERROR
-    except XacroError as err:
-        stderr.write(err.render() + "\n")
-        return EXIT_ERROR
-    except Exception as exc:   # a bug of ours, not the user's: say so instead of a traceback
-        report_internal_error(stderr, InternalError(exc, None, None), 1)
-        return EXIT_ERROR
+    result, findings = outcome
     if options.strict:
         findings = [Finding("error", f.check, f.message, f.source, f.hint) for f in findings]
     errors, warnings = summary(findings)

@@ -387,6 +387,23 @@ def parse_input_args(parser: argparse.ArgumentParser, argv: Sequence[str], stdou
         return None, {}, EXIT_ERROR if exc.code else EXIT_OK
 
 
+def guarded(stderr: TextIO, work: Callable[[], Any]) -> tuple[bool, Any]:
+    """Run a tool's expansion step: a user error or one of ours is reported on stderr.
+
+    Returns (True, result), or (False, None) after reporting (the tool then exits 2).
+    """
+    from .errors import InternalError, XacroError
+    try:
+        return True, work()
+    except InternalError as err:
+        report_internal_error(stderr, err, 1)
+    except XacroError as err:
+        stderr.write(err.render() + "\n")
+    except Exception as exc:   # a bug of ours, not the user's: say so instead of a traceback
+        report_internal_error(stderr, InternalError(exc, None, None), 1)
+    return False, None
+
+
 def run_lint(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     """`xacrokit lint FILE`: report silent mistakes; exit 0 when clean, 1 with findings, 2 on errors."""
     parser = input_parser("xacrokit lint", "Report mistakes that still expand, but not as meant.")
@@ -394,17 +411,12 @@ def run_lint(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     options, mappings, code = parse_input_args(parser, argv, stdout, stderr)
     if options is None:
         return code
-    from .errors import InternalError, XacroError
     from .lint import lint_file
     reporter = diagnostic_printer(stderr)
-    try:
-        report = lint_file(options.input, mappings, packages=dict(options.package),
-                           root_dir=options.root_dir, on_warning=reporter)
-    except InternalError as err:
-        report_internal_error(stderr, err, 1)
-        return EXIT_ERROR
-    except XacroError as err:
-        stderr.write(err.render() + "\n")
+    ok, report = guarded(stderr, lambda: lint_file(options.input, mappings,
+                                                   packages=dict(options.package),
+                                                   root_dir=options.root_dir, on_warning=reporter))
+    if not ok:
         return EXIT_ERROR
     for finding in report.findings:
         stdout.write(finding.render() + "\n")
@@ -421,16 +433,12 @@ def run_args(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     if options is None:
         return code
     from .api import expand_file
-    from .errors import InternalError, XacroError
     from .lint import args_table
-    try:
-        result = expand_file(options.input, mappings, packages=dict(options.package),
-                             root_dir=options.root_dir, on_warning=lambda d: None)
-    except InternalError as err:
-        report_internal_error(stderr, err, 1)
-        return EXIT_ERROR
-    except XacroError as err:
-        stderr.write(err.render() + "\n")
+    ok, result = guarded(stderr, lambda: expand_file(options.input, mappings,
+                                                     packages=dict(options.package),
+                                                     root_dir=options.root_dir,
+                                                     on_warning=lambda d: None))
+    if not ok:
         return EXIT_ERROR
     rows = args_table(result)
     if options.format == "json":

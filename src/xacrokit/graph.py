@@ -77,9 +77,8 @@ def render_with_dot(dot_text: str, fmt: str, path: str) -> None:
 
 def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     """`xacrokit graph FILE [-o tree.dot|.gv|.svg|.png|.pdf]`: DOT on stdout without -o."""
-    from .cli import (EXIT_ERROR, EXIT_OK, diagnostic_printer, input_parser, parse_input_args,
-                      report_internal_error, write_output)
-    from .errors import InternalError, XacroError
+    from .cli import (EXIT_ERROR, EXIT_OK, diagnostic_printer, guarded, input_parser,
+                      parse_input_args, write_output)
     from .urdf import load_file
     parser = input_parser("xacrokit graph", "Draw the kinematic tree: links as boxes, joints as "
                           "edges labelled with their type and origin.")
@@ -94,18 +93,13 @@ def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
         stderr.write(f"xacrokit graph: error: cannot tell the format of '{options.output}': "
                      "use .dot, .gv, .svg, .png or .pdf\n")
         return EXIT_ERROR
-    try:
-        _, parsed = load_file(options.input, mappings, packages=dict(options.package),
-                              root_dir=options.root_dir, on_warning=diagnostic_printer(stderr))
-        dot_text = to_dot(parsed.robot) if parsed.robot is not None else None
-    except InternalError as err:
-        report_internal_error(stderr, err, 1)
+    ok, parsed = guarded(stderr, lambda: load_file(
+        options.input, mappings, packages=dict(options.package), root_dir=options.root_dir,
+        on_warning=diagnostic_printer(stderr))[1])
+    if not ok:
         return EXIT_ERROR
-    except XacroError as err:
-        stderr.write(err.render() + "\n")
-        return EXIT_ERROR
-    except Exception as exc:   # a bug of ours, not the user's: say so instead of a traceback
-        report_internal_error(stderr, InternalError(exc, None, None), 1)
+    ok, dot_text = guarded(stderr, lambda: to_dot(parsed.robot) if parsed.robot is not None else None)
+    if not ok:
         return EXIT_ERROR
     if dot_text is None:
         stderr.write("\n".join(f.render() for f in parsed.findings) + "\n")

@@ -93,9 +93,7 @@ def render(info: dict[str, Any]) -> str:
 
 def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     """`xacrokit info FILE [name:=value ...]`: 0, or 2 when the file cannot be expanded or is not a URDF."""
-    from .cli import (EXIT_ERROR, EXIT_OK, diagnostic_printer, input_parser, parse_input_args,
-                      report_internal_error)
-    from .errors import InternalError, XacroError
+    from .cli import EXIT_ERROR, EXIT_OK, diagnostic_printer, guarded, input_parser, parse_input_args
     from .urdf import load_file
     parser = input_parser("xacrokit info", "Summarise the robot a xacro (or URDF) file describes.")
     parser.add_argument("--format", choices=["text", "json"], default="text",
@@ -103,18 +101,13 @@ def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     options, mappings, code = parse_input_args(parser, argv, stdout, stderr)
     if options is None:
         return code
-    try:
-        _, parsed = load_file(options.input, mappings, packages=dict(options.package),
-                              root_dir=options.root_dir, on_warning=diagnostic_printer(stderr))
-        info = summary(parsed.robot) if parsed.robot is not None else None
-    except InternalError as err:
-        report_internal_error(stderr, err, 1)
+    ok, parsed = guarded(stderr, lambda: load_file(
+        options.input, mappings, packages=dict(options.package), root_dir=options.root_dir,
+        on_warning=diagnostic_printer(stderr))[1])
+    if not ok:
         return EXIT_ERROR
-    except XacroError as err:
-        stderr.write(err.render() + "\n")
-        return EXIT_ERROR
-    except Exception as exc:   # a bug of ours, not the user's: say so instead of a traceback
-        report_internal_error(stderr, InternalError(exc, None, None), 1)
+    ok, info = guarded(stderr, lambda: summary(parsed.robot) if parsed.robot is not None else None)
+    if not ok:
         return EXIT_ERROR
     if info is None:
         stderr.write("\n".join(f.render() for f in parsed.findings) + "\n")

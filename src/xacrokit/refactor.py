@@ -173,9 +173,8 @@ def refactor_file(path: str, mappings: Mapping[str, Any] | None = None, *, min_r
 
 def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     """`xacrokit refactor FILE [-o OUT] [--dry-run] [--min-repeat N] [--no-properties]`."""
-    from .cli import (EXIT_ERROR, EXIT_FINDINGS, EXIT_OK, input_parser, parse_input_args,
-                      report_internal_error, write_output)
-    from .errors import InternalError, XacroError
+    from .cli import (EXIT_ERROR, EXIT_FINDINGS, EXIT_OK, guarded, input_parser, parse_input_args,
+                      write_output)
     parser = input_parser("xacrokit refactor", "Turn a flat URDF (or a .xacro, expanded first) into a "
                           "xacro with macros for repeated parts and properties for repeated constants. "
                           "The result is expanded and compared with the input before anything is written.")
@@ -190,21 +189,19 @@ def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     if options.min_repeat < 2:
         stderr.write("xacrokit refactor: error: --min-repeat must be at least 2\n")
         return EXIT_ERROR
-    try:
-        result = refactor_file(options.input, mappings, min_repeat=options.min_repeat,
-                               properties=not options.no_properties, packages=dict(options.package),
-                               root_dir=options.root_dir, output_name=options.output)
-    except OSError as exc:
-        stderr.write(f"error: cannot read {options.input}: {exc.strerror or exc}\n")
+    def work() -> Any:
+        try:
+            return refactor_file(options.input, mappings, min_repeat=options.min_repeat,
+                                 properties=not options.no_properties,
+                                 packages=dict(options.package), root_dir=options.root_dir,
+                                 output_name=options.output)
+        except OSError as exc:
+            return exc
+    ok, result = guarded(stderr, work)
+    if not ok:
         return EXIT_ERROR
-    except InternalError as err:
-        report_internal_error(stderr, err, 1)
-        return EXIT_ERROR
-    except XacroError as err:
-        stderr.write(err.render() + "\n")
-        return EXIT_ERROR
-    except Exception as exc:   # a bug of ours: say so, never a bare traceback
-        report_internal_error(stderr, InternalError(exc, None, None), 1)
+    if isinstance(result, OSError):
+        stderr.write(f"error: cannot read {options.input}: {result.strerror or result}\n")
         return EXIT_ERROR
     report = result.report.render()
     if not result.ok:
