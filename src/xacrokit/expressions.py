@@ -10,7 +10,8 @@ shadow them.
 
 from __future__ import annotations
 
-import ast
+# The C module behind `ast`: the same node classes, without ast.py's start-up cost
+import _ast as ast
 import keyword
 import types
 from functools import lru_cache
@@ -71,7 +72,7 @@ def compile_expression(source: str) -> Compiled:
         return Compiled(text, compile(text, "<expression>", "eval"), False)
     lead = len(source) - len(source.lstrip())
     try:
-        tree = ast.parse(text, "<expression>", mode="eval")
+        tree = compile(text, "<expression>", "eval", ast.PyCF_ONLY_AST)
     except SyntaxError as exc:
         offset = None
         if exc.offset and (exc.lineno or 1) == 1:
