@@ -106,6 +106,7 @@ class Context:
         self.property_depth = 0
         self.scope_owners: dict[str, int] = {}   # see symbols.Scope: lookup shortcuts
         self.scope_fills = 0
+        self.output_chars = 0
         self.diagnostics = 0
         self.diagnostic_chars = 0
         self.empty_builtins: dict[str, Any] = {}   # every scope's __builtins__ (one per run)
@@ -150,6 +151,15 @@ class Context:
         pos = self.here if location else None
         stack = self.frame if location else None
         self.report(Diagnostic(severity, text, pos, stack))
+
+    def count_output(self, size: int, pos: Pos | None) -> None:
+        """Evaluated text is counted as it is made: a fan-out of big strings stops here, long
+        before the serializer would see gigabytes."""
+        self.output_chars += size
+        if self.output_chars > self.options.max_output_bytes:
+            fail(f"the output is larger than {self.options.max_output_bytes} bytes "
+                 "(--max-output-bytes)", pos, stack=self.frame,
+                 hint="a macro that writes a big property many times?")
 
     def report(self, diagnostic: Diagnostic) -> None:
         """Hand a diagnostic on; their number and total size are bounded like the output's."""

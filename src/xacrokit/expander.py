@@ -66,6 +66,7 @@ class Expander:
                     value = ctx.text(ctx.eval_text(value, symbols))
                 except XacroError as err:
                     raise self._locate(err, node, name)
+                ctx.count_output(len(value), node.pos)
             attrs[name] = value
         attrs.pop("xmlns:xacro", None)
         element = Element(node.tag, attrs, [], node.pos, ctx.frame)
@@ -96,6 +97,7 @@ class Expander:
                         data = ctx.text(ctx.eval_text(data, symbols))
                     except XacroError as err:
                         raise self._locate_text(err, node)
+                    ctx.count_output(len(data), node.pos)
                     node = Text(data, node.pos)
                 out.append(node)
                 if eval_comments and data.strip():
