@@ -7,6 +7,7 @@ minidom lists in place, so no sibling list is ever re-scanned (the reference's q
 from __future__ import annotations
 
 import keyword
+import reprlib
 import unicodedata
 import os
 import re
@@ -248,7 +249,8 @@ class Expander:
         if not name:
             fail("xacro:element: empty name", self.at(node, "xacro:name"), stack=ctx.frame)
         if not isinstance(name, str):
-            fail(f"xacro:element: the name must be text, not {type(name).__name__} ({name!r})",
+            fail(f"xacro:element: the name must be text, not {type(name).__name__} "
+                 f"({reprlib.repr(name)})",
                  self.at(node, "xacro:name"), stack=ctx.frame)
         attrs = {k: v for k, v in node.attrs.items() if k != "xacro:name"}
         renamed = Element(name, attrs, node.children, node.pos)
@@ -352,7 +354,10 @@ class Expander:
 
     def include_files(self, node: Element, spec: str, symbols: Scope) -> list[str]:
         ctx = self.ctx
-        pattern = ctx.abs_filename(str(self.evaluate(node, "filename", spec, symbols)))
+        pattern = ctx.abs_filename(ctx.text(self.evaluate(node, "filename", spec, symbols)))
+        if "\0" in pattern:
+            fail("the include file name contains a NUL character", self.at(node, "filename"),
+                 stack=ctx.frame)
         if _GLOB.search(pattern):
             import glob
             names = sorted(glob.glob(pattern))

@@ -33,8 +33,11 @@ ALLOWED_NODES: frozenset[type] = frozenset({
 
 # The names the rewritten code calls: the parameters of the lambda every guarded expression is
 # compiled into, in this order (sandbox.Policy passes its functions in the same order).
-HELPERS = ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format")
-_ATTR, _CALL, _BINOP, _STORE, _TICK, _FORMAT = HELPERS
+HELPERS = ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format",
+           "_xk_compare", "_xk_join")
+_ATTR, _CALL, _BINOP, _STORE, _TICK, _FORMAT, _COMPARE, _JOIN = HELPERS
+# every generator expression costs this much work when it is made (a chain of them is memory)
+GENERATOR_COST = 100
 _GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<", ast.Add: "+", ast.Mod: "%"}
 
 
@@ -159,7 +162,10 @@ class _Rewriter:
         self.special = {ast.NamedExpr: self.visit_NamedExpr, ast.Attribute: self.visit_Attribute,
                         ast.Call: self.visit_Call, ast.BinOp: self.visit_BinOp,
                         ast.comprehension: self.visit_comprehension,
-                        ast.FormattedValue: self.visit_FormattedValue}
+                        ast.FormattedValue: self.visit_FormattedValue,
+                        ast.JoinedStr: self.visit_JoinedStr, ast.Compare: self.visit_Compare,
+                        ast.Subscript: self.visit_Subscript,
+                        ast.GeneratorExp: self.visit_GeneratorExp}
 
     def visit(self, node: Any) -> Any:
         _check_node(node)
@@ -225,6 +231,57 @@ class _Rewriter:
         self.generic_visit(node)
         node.ifs.insert(0, self._call(_TICK, [], node.iter))
         return node
+
+    def visit_Subscript(self, node: ast.Subscript) -> ast.AST:
+        if type(node.ctx) is not ast.Load:
+            # `[0 for s['x'] in ...]` would write into a scope or a namespace
+            raise ExpressionError("assigning to an item is not allowed in expressions",
+                                  node.col_offset)
+        self.generic_visit(node)
+        return node
+
+    def visit_Compare(self, node: ast.Compare) -> ast.AST:
+        # `x in big` and `a == b` of big containers walk them: the work is counted
+        _check_node(node)
+        left = self.visit(node.left)
+        comparators = [self.visit(c) for c in node.comparators]
+        for op in node.ops:
+            _check_node(op)
+        if all(_is_number(c) or (type(c) is ast.Constant and type(c.value) is str)
+               for c in comparators) and not any(type(op) in (ast.In, ast.NotIn) for op in node.ops):
+            node.left, node.comparators = left, comparators
+            return node   # against a constant: nothing to walk
+        names = [_located(ast.Constant(type(op).__name__), node) for op in node.ops]
+        ops = _located(ast.Tuple(elts=names, ctx=ast.Load()), node)
+        return self._call(_COMPARE, [ops, left, *comparators], node)
+
+    def visit_GeneratorExp(self, node: ast.GeneratorExp) -> ast.AST:
+        self.generic_visit(node)
+        cost = _located(ast.Constant(GENERATOR_COST), node)
+        # `_xk_tick(cost) and (genexp)`: tick returns True, so the value is the generator
+        return _located(ast.BoolOp(op=ast.And(), values=[self._call(_TICK, [cost], node), node]), node)
+
+    def visit_JoinedStr(self, node: ast.JoinedStr) -> ast.AST:
+        # f'{a}{b}': the pieces are formatted one by one and joined with a size check
+        pieces = []
+        for value in node.values:
+            _check_node(value)
+            if type(value) is ast.FormattedValue:
+                pieces.append(self._formatted(value))
+            else:
+                pieces.append(value)
+        # joined one piece at a time, so no more than the limit is ever held
+        joined: ast.AST = _located(ast.Constant(""), node)
+        for piece in pieces:
+            joined = self._call(_JOIN, [joined, piece], node)
+        return joined
+
+    def _formatted(self, node: ast.FormattedValue) -> ast.AST:
+        value = self.visit(node.value)
+        spec = (self.visit(node.format_spec) if node.format_spec is not None
+                else _located(ast.Constant(""), node))
+        conversion = _located(ast.Constant(node.conversion), node)
+        return self._call(_FORMAT, [value, conversion, spec], node)
 
     def visit_FormattedValue(self, node: ast.FormattedValue) -> ast.AST:
         # f"{x:{width}}": the width is checked before anything is allocated.

@@ -33,6 +33,8 @@ _CONSUMERS = frozenset(id(f) for f in (sorted, list, tuple, set, frozenset, sum,
                                        all, dict, enumerate, zip, reversed, map, filter))
 _FORMAT_NUMBER = re.compile(r"\d+")
 _TEXTS = (str, bytes)
+_SIZED = (str, bytes, list, tuple, dict, set, frozenset, range)
+_LINEAR_SEQUENCE_METHODS = frozenset({"count", "index", "copy", "sort", "reverse", "remove", "insert"})
 _CONTAINERS = (list, tuple, set, frozenset, dict)
 # functions that call a `key=` function themselves (list.sort is recognised by name and owner)
 _KEY_CALLERS = frozenset(id(f) for f in (sorted, min, max))
@@ -41,6 +43,23 @@ MAX_TEXT_NESTING = 1000     # str() of containers nested deeper is refused (its 
 INT_TEXT_DIGITS = 4300      # Python's limit for writing an integer as text
 _INTERNAL_TYPES = frozenset({types.MappingProxyType, types.CodeType, types.FrameType,
                              types.TracebackType, types.CellType, types.ModuleType})
+
+
+_COMPARE_OPS: dict[str, Callable[[Any, Any], bool]] = {
+    "Eq": lambda a, b: a == b, "NotEq": lambda a, b: a != b, "Lt": lambda a, b: a < b,
+    "LtE": lambda a, b: a <= b, "Gt": lambda a, b: a > b, "GtE": lambda a, b: a >= b,
+    "Is": lambda a, b: a is b, "IsNot": lambda a, b: a is not b,
+    "In": lambda a, b: a in b, "NotIn": lambda a, b: a not in b,
+}
+
+
+def _walk_cost(left: Any, right: Any, op: str) -> int:
+    """How many items a comparison may look at: `in` walks the right side, == both."""
+    if op in ("In", "NotIn"):
+        return len(right) if isinstance(right, _SIZED) and not isinstance(right, (dict, set, frozenset)) else 0
+    if isinstance(left, _SIZED) and isinstance(right, _SIZED):
+        return min(len(left), len(right))
+    return 0
 
 
 def _made_by_sandbox(func: Any) -> bool:
@@ -80,7 +99,8 @@ class Policy:
         self.work = 0
         self.depth = 0
         self.formatter = _SandboxFormatter(self)
-        self.helpers = (self.getattr, self.call, self.binop, _no_store, self.tick, self.format)
+        self.helpers = (self.getattr, self.call, self.binop, _no_store, self.tick, self.format,
+                        self.compare, self.join)
 
     def evaluate(self, compiled: Compiled, scope: dict) -> Any:
         if not compiled.guarded:
@@ -91,6 +111,9 @@ class Policy:
                 scope[name] = value
                 return value
             helpers = helpers[:3] + (store,) + helpers[4:]
+        if dict.get(scope, "__builtins__") is None:
+            # never let Python fall back to the real builtins for a scope that lost its own
+            dict.__setitem__(scope, "__builtins__", {})
         result = types.FunctionType(compiled.code, scope)(*helpers)
         if type(result) is str and len(result) > self.limits.max_string:   # f-strings join unchecked
             self._check_result(result)
@@ -110,40 +133,46 @@ class Policy:
     def check_text_size(self, value: Any) -> None:
         """Refuse str()/repr() of a value whose text would exceed the string limit, or whose
         containers nest so deeply that building the text would take quadratic time."""
+        if self.text_estimate(value) > self.limits.max_string:
+            raise SandboxError(f"str() of this value is not allowed: its text would be over "
+                               f"{self.limits.max_string} characters (--max-string-length)")
+
+    def text_estimate(self, value: Any) -> int:
+        """About how long str(value) is (more than the limit: the limit + 1), without building it."""
         kind = type(value)
         if kind is int:
             if value.bit_length() > INT_TEXT_DIGITS * 3.32:
                 raise SandboxError(f"an integer with more than {INT_TEXT_DIGITS} digits cannot be "
                                    "written as text")
-            return
-        if kind not in _CONTAINERS:
-            return
+            return value.bit_length() // 3 + 1
+        if isinstance(value, _TEXTS):
+            return len(value)
+        if not isinstance(value, _CONTAINERS):
+            return 24
         limit = self.limits.max_string
         total = 0
         stack = [(value, 1)]
         while stack:
             item, depth = stack.pop()
             kind = type(item)
-            if kind in _TEXTS:
+            if isinstance(item, _TEXTS):
                 total += len(item) + 2
-            elif kind in _CONTAINERS:
+            elif isinstance(item, _CONTAINERS):
                 if depth > MAX_TEXT_NESTING:
                     raise SandboxError(f"str() of containers nested more than {MAX_TEXT_NESTING} "
                                        "deep is not allowed")
                 total += 2 + 2 * len(item)
                 if total > limit:
                     break
-                items = list(item.items()) if kind is dict else item
+                items = list(dict.items(item)) if isinstance(item, dict) else list(item)
                 stack.extend((child, depth + 1) for child in items)
             elif kind is int:
                 total += item.bit_length() // 3 + 1
             else:
                 total += 24
             if total > limit:
-                break
-        if total > limit:
-            raise SandboxError(f"str() of this value is not allowed: its text would be over "
-                               f"{limit} characters (--max-string-length)")
+                return limit + 1
+        return total
 
     # -- the work budget --------------------------------------------------------------------
 
@@ -153,9 +182,27 @@ class Policy:
             raise SandboxError(f"the expressions of this document do more than {self.limits.max_work} "
                                "steps of work (loops, items consumed and built) (--max-work)")
 
-    def tick(self) -> bool:
-        self.charge(1)
+    def tick(self, units: int = 1) -> bool:
+        self.charge(units)
         return True
+
+    def compare(self, ops: tuple[str, ...], *values: Any) -> bool:
+        """A comparison chain, with the walking of big containers counted as work."""
+        left = values[0]
+        for name, right in zip(ops, values[1:]):
+            self.charge(1 + _walk_cost(left, right, name))
+            if not _COMPARE_OPS[name](left, right):
+                return False
+            left = right
+        return True
+
+    def join(self, left: str, right: str) -> str:
+        """The next piece of an f-string added, once the total size is known to be allowed."""
+        total = len(left) + len(right)
+        if total > self.limits.max_string:
+            raise SandboxError(f"an f-string of {total} characters exceeds the limit of "
+                               f"{self.limits.max_string} (--max-string-length)")
+        return left + right
 
     # -- attribute access -------------------------------------------------------------------
 
@@ -196,6 +243,13 @@ class Policy:
             raise SandboxError("vars() is not allowed")
         if _made_by_sandbox(func):
             return self._call_lambda(func, args, kwargs)
+        if (args and isinstance(args[0], self.namespace_types)
+                and type(func) in (types.MethodDescriptorType, types.ClassMethodDescriptorType,
+                                   types.WrapperDescriptorType)):
+            # dict.pop(scope, '__builtins__') and friends: scopes change only through xacro
+            raise SandboxError(f"calling {_callable_name(func)} on a xacro namespace is not allowed")
+        if func is map or func is filter:
+            self.charge(100)   # each lazy map/filter is memory until consumed
         if id(func) in _CONSUMERS:
             self.charge(sum(len(a) for a in args if hasattr(type(a), "__len__")))
             if (func is map or func is filter) and args:
@@ -213,8 +267,17 @@ class Policy:
               and args and isinstance(args[0], func.__objclass__)):
             # str.ljust(text, n): the unbound form gets the same checks
             args = (args[0],) + self._check_string_method(args[0], func.__name__, args[1:])
+        if owner is not None and self._walks_owner(owner, func, args):
+            # the method walks its owner (s.count, L.index, ...): that is counted as work
+            self.charge(len(owner) + sum(len(a) for a in args if isinstance(a, _SIZED)))
         elif owner is not None and type(owner) in (list, dict, set):
-            self.charge(sum(len(a) for a in args if hasattr(type(a), "__len__")))
+            self.charge(sum(len(a) for a in args if isinstance(a, _SIZED)))
+        elif func is hash and args and isinstance(args[0], _SIZED):
+            self.charge(len(args[0]))
+        elif type(owner) is int and getattr(func, "__name__", "") == "to_bytes" and args:
+            if isinstance(args[0], int) and args[0] > self.limits.max_string:
+                raise SandboxError(f"int.to_bytes() of {args[0]} bytes is over the limit of "
+                                   f"{self.limits.max_string} (--max-string-length)")
         if (func is str or func is repr) and args:
             self.check_text_size(args[0])
         result = func(*args, **kwargs)
@@ -233,6 +296,15 @@ class Policy:
             return func(*args, **kwargs)
         finally:
             self.depth -= 1
+
+    @staticmethod
+    def _walks_owner(owner: Any, func: Any, args: tuple) -> bool:
+        if isinstance(owner, _TEXTS):
+            return True   # every text method is linear in the text
+        if isinstance(owner, (list, tuple)):
+            name = getattr(func, "__name__", "")
+            return name in _LINEAR_SEQUENCE_METHODS or (name == "pop" and bool(args))
+        return False
 
     @staticmethod
     def _calls_key(func: Any) -> bool:
@@ -382,7 +454,7 @@ class Policy:
             fmt = fmt.decode("latin-1")
         numbers = [int(n) for n in _FORMAT_NUMBER.findall(fmt)]
         values = args if isinstance(args, tuple) else (args,)
-        estimate = len(fmt) + sum(len(v) if isinstance(v, _TEXTS) else 24 for v in values)
+        estimate = len(fmt) + sum(self.text_estimate(v) for v in values)
         if estimate > limit:
             raise SandboxError(f"%-formatting would build a string of about {estimate} characters, "
                                f"over the limit of {limit} (--max-string-length)")
@@ -437,6 +509,7 @@ class _SandboxFormatter(string.Formatter):
 
     def __init__(self, policy: Policy) -> None:
         self.policy = policy
+        self.total = 0
 
     def get_field(self, field_name: str, args: Any, kwargs: Any) -> Any:
         first, rest = _field_name_split(field_name)
@@ -447,10 +520,20 @@ class _SandboxFormatter(string.Formatter):
 
     def format_field(self, value: Any, format_spec: str) -> Any:
         self.policy.check_format_spec(format_spec)
-        return super().format_field(value, format_spec)
+        self.policy.check_text_size(value)
+        text = super().format_field(value, format_spec)
+        self.total += len(text)
+        if self.total > self.policy.limits.max_string:
+            raise SandboxError(f"str.format() would build more than {self.policy.limits.max_string} "
+                               "characters (--max-string-length)")
+        return text
 
     def vformat(self, format_string: str, args: Any, kwargs: Any) -> str:
-        result = super().vformat(format_string, args, kwargs)
+        outer, self.total = self.total, len(format_string)
+        try:
+            result = super().vformat(format_string, args, kwargs)
+        finally:
+            self.total = outer
         self.policy._check_result(result)
         return result
 

@@ -38,9 +38,21 @@ class Recorder:
         self.stored[name] = value
         return value
 
-    def tick(self) -> bool:
-        self.log.append(("tick",))
+    def tick(self, units: int = 1) -> bool:
+        self.log.append(("tick",) if units == 1 else ("tick", units))
         return True
+
+    def compare(self, ops: tuple[str, ...], *values: Any) -> bool:
+        self.log.append(("compare", ops))
+        table = {"Eq": lambda a, b: a == b, "NotEq": lambda a, b: a != b, "Lt": lambda a, b: a < b,
+                 "LtE": lambda a, b: a <= b, "Gt": lambda a, b: a > b, "GtE": lambda a, b: a >= b,
+                 "Is": lambda a, b: a is b, "IsNot": lambda a, b: a is not b,
+                 "In": lambda a, b: a in b, "NotIn": lambda a, b: a not in b}
+        return all(table[op](a, b) for op, a, b in zip(ops, values, values[1:]))
+
+    def join(self, left: str, right: str) -> str:
+        self.log.append(("join",))
+        return left + right
 
     def format(self, value: Any, conversion: int, spec: str) -> str:
         self.log.append(("format", conversion, spec))
@@ -49,7 +61,8 @@ class Recorder:
         return format(value, spec)
 
     def helpers(self) -> tuple[Any, ...]:
-        return (self.attr, self.call, self.binop, self.store, self.tick, self.format)
+        return (self.attr, self.call, self.binop, self.store, self.tick, self.format,
+                self.compare, self.join)
 
 
 def run(source: str, **names: Any) -> tuple[Any, Recorder]:
@@ -103,7 +116,7 @@ def test_compiled_keeps_stripped_source() -> None:
 
 def test_plain_expression_is_not_guarded() -> None:
     """Code with nothing to route is compiled as it is: no lambda, no helpers."""
-    compiled = compile_expression("a[0] - b / 2 < -c")
+    compiled = compile_expression("a[0] - b / 2 < 3")
     assert compiled.guarded is False and compiled.stores is False
     assert compiled.code.co_name == "<module>"
 
@@ -115,7 +128,8 @@ def test_guarded_expression_is_a_lambda_of_the_helpers() -> None:
     assert compiled.code.co_name == "<lambda>"
     assert compiled.code.co_argcount == len(HELPERS)
     assert compiled.code.co_varnames[:len(HELPERS)] == HELPERS
-    assert HELPERS == ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format")
+    assert HELPERS == ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format",
+                       "_xk_compare", "_xk_join")
 
 
 # -- the rewrite ---------------------------------------------------------------------------------
@@ -183,8 +197,31 @@ def test_all_comprehension_kinds_tick(source: str) -> None:
 def test_formatted_values_go_through_format() -> None:
     value, recorder = run("f'{x!r:>{w}}|{y}'", x="a", w=5, y=3)
     assert value == "  'a'|3"
-    # the nested {w} of the spec is a formatted value too, formatted first
-    assert recorder.log == [("format", -1, ""), ("format", ord("r"), ">5"), ("format", -1, "")]
+    # the nested {w} of the spec is a formatted value too, formatted (and joined) first; the
+    # pieces are joined by the join helper, which checks their total size
+    assert recorder.log == [("join",), ("format", -1, ""), ("join",), ("format", ord("r"), ">5"),
+                            ("join",), ("join",), ("format", -1, ""), ("join",)]
+
+
+def test_comparisons_with_variables_go_through_compare() -> None:
+    value, recorder = run("a in b and x < y <= 3", a=1, b=[1, 2], x=1, y=2)
+    assert value is True
+    assert ("compare", ("In",)) in recorder.log and ("compare", ("Lt", "LtE")) in recorder.log
+
+
+def test_comparison_with_a_constant_is_plain() -> None:
+    assert compile_expression("x == 'left'").guarded is False
+
+
+def test_generator_expressions_are_charged_when_made() -> None:
+    value, recorder = run("python_sum(v for v in xs)", python_sum=sum, xs=[1, 2])
+    assert value == 3
+    assert ("tick", 100) in recorder.log
+
+
+def test_item_assignment_targets_are_refused() -> None:
+    err = refused("[0 for s['x'] in [1]]")
+    assert "assigning to an item" in err.message
 
 
 def test_walrus_goes_through_store_and_marks_compiled() -> None:

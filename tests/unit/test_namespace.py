@@ -34,6 +34,9 @@ class FakeHost:
     def warn(self, message: str) -> None:
         self.warnings.append(message)
 
+    def text(self, value: Any) -> str:
+        return value if isinstance(value, str) else str(value)
+
     def arg_value(self, name: str) -> str:
         if name not in self.args:
             raise XacroError(f"Undefined substitution argument {name}")

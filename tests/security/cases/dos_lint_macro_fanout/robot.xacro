@@ -1,0 +1,45 @@
+<?xml version="1.0"?>
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">
+  <xacro:macro name="m0"><a/></xacro:macro>
+  <xacro:macro name="m1"><xacro:m0/><xacro:m0/></xacro:macro>
+  <xacro:macro name="m2"><xacro:m1/><xacro:m1/></xacro:macro>
+  <xacro:macro name="m3"><xacro:m2/><xacro:m2/></xacro:macro>
+  <xacro:macro name="m4"><xacro:m3/><xacro:m3/></xacro:macro>
+  <xacro:macro name="m5"><xacro:m4/><xacro:m4/></xacro:macro>
+  <xacro:macro name="m6"><xacro:m5/><xacro:m5/></xacro:macro>
+  <xacro:macro name="m7"><xacro:m6/><xacro:m6/></xacro:macro>
+  <xacro:macro name="m8"><xacro:m7/><xacro:m7/></xacro:macro>
+  <xacro:macro name="m9"><xacro:m8/><xacro:m8/></xacro:macro>
+  <xacro:macro name="m10"><xacro:m9/><xacro:m9/></xacro:macro>
+  <xacro:macro name="m11"><xacro:m10/><xacro:m10/></xacro:macro>
+  <xacro:macro name="m12"><xacro:m11/><xacro:m11/></xacro:macro>
+  <xacro:macro name="m13"><xacro:m12/><xacro:m12/></xacro:macro>
+  <xacro:macro name="m14"><xacro:m13/><xacro:m13/></xacro:macro>
+  <xacro:macro name="m15"><xacro:m14/><xacro:m14/></xacro:macro>
+  <xacro:macro name="m16"><xacro:m15/><xacro:m15/></xacro:macro>
+  <xacro:macro name="m17"><xacro:m16/><xacro:m16/></xacro:macro>
+  <xacro:macro name="m18"><xacro:m17/><xacro:m17/></xacro:macro>
+  <xacro:macro name="m19"><xacro:m18/><xacro:m18/></xacro:macro>
+  <xacro:macro name="m20"><xacro:m19/><xacro:m19/></xacro:macro>
+  <xacro:macro name="m21"><xacro:m20/><xacro:m20/></xacro:macro>
+  <xacro:macro name="m22"><xacro:m21/><xacro:m21/></xacro:macro>
+  <xacro:macro name="m23"><xacro:m22/><xacro:m22/></xacro:macro>
+  <xacro:macro name="m24"><xacro:m23/><xacro:m23/></xacro:macro>
+  <xacro:macro name="m25"><xacro:m24/><xacro:m24/></xacro:macro>
+  <xacro:macro name="m26"><xacro:m25/><xacro:m25/></xacro:macro>
+  <xacro:macro name="m27"><xacro:m26/><xacro:m26/></xacro:macro>
+  <xacro:macro name="m28"><xacro:m27/><xacro:m27/></xacro:macro>
+  <xacro:macro name="m29"><xacro:m28/><xacro:m28/></xacro:macro>
+  <xacro:macro name="m30"><xacro:m29/><xacro:m29/></xacro:macro>
+  <xacro:macro name="m31"><xacro:m30/><xacro:m30/></xacro:macro>
+  <xacro:macro name="m32"><xacro:m31/><xacro:m31/></xacro:macro>
+  <xacro:macro name="m33"><xacro:m32/><xacro:m32/></xacro:macro>
+  <xacro:macro name="m34"><xacro:m33/><xacro:m33/></xacro:macro>
+  <xacro:macro name="m35"><xacro:m34/><xacro:m34/></xacro:macro>
+  <xacro:macro name="m36"><xacro:m35/><xacro:m35/></xacro:macro>
+  <xacro:macro name="m37"><xacro:m36/><xacro:m36/></xacro:macro>
+  <xacro:macro name="m38"><xacro:m37/><xacro:m37/></xacro:macro>
+  <xacro:macro name="m39"><xacro:m38/><xacro:m38/></xacro:macro>
+  <xacro:macro name="m40"><xacro:m39/><xacro:m39/></xacro:macro>
+  <xacro:m40/>
+</robot>

@@ -1,0 +1,45 @@
+<?xml version="1.0"?>
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">
+  <xacro:property name="p0" value="ab"/>
+  <xacro:property name="p1" value="${p0}${p0}"/>
+  <xacro:property name="p2" value="${p1}${p1}"/>
+  <xacro:property name="p3" value="${p2}${p2}"/>
+  <xacro:property name="p4" value="${p3}${p3}"/>
+  <xacro:property name="p5" value="${p4}${p4}"/>
+  <xacro:property name="p6" value="${p5}${p5}"/>
+  <xacro:property name="p7" value="${p6}${p6}"/>
+  <xacro:property name="p8" value="${p7}${p7}"/>
+  <xacro:property name="p9" value="${p8}${p8}"/>
+  <xacro:property name="p10" value="${p9}${p9}"/>
+  <xacro:property name="p11" value="${p10}${p10}"/>
+  <xacro:property name="p12" value="${p11}${p11}"/>
+  <xacro:property name="p13" value="${p12}${p12}"/>
+  <xacro:property name="p14" value="${p13}${p13}"/>
+  <xacro:property name="p15" value="${p14}${p14}"/>
+  <xacro:property name="p16" value="${p15}${p15}"/>
+  <xacro:property name="p17" value="${p16}${p16}"/>
+  <xacro:property name="p18" value="${p17}${p17}"/>
+  <xacro:property name="p19" value="${p18}${p18}"/>
+  <xacro:property name="p20" value="${p19}${p19}"/>
+  <xacro:property name="p21" value="${p20}${p20}"/>
+  <xacro:property name="p22" value="${p21}${p21}"/>
+  <xacro:property name="p23" value="${p22}${p22}"/>
+  <xacro:property name="p24" value="${p23}${p23}"/>
+  <xacro:property name="p25" value="${p24}${p24}"/>
+  <xacro:property name="p26" value="${p25}${p25}"/>
+  <xacro:property name="p27" value="${p26}${p26}"/>
+  <xacro:property name="p28" value="${p27}${p27}"/>
+  <xacro:property name="p29" value="${p28}${p28}"/>
+  <xacro:property name="p30" value="${p29}${p29}"/>
+  <xacro:property name="p31" value="${p30}${p30}"/>
+  <xacro:property name="p32" value="${p31}${p31}"/>
+  <xacro:property name="p33" value="${p32}${p32}"/>
+  <xacro:property name="p34" value="${p33}${p33}"/>
+  <xacro:property name="p35" value="${p34}${p34}"/>
+  <xacro:property name="p36" value="${p35}${p35}"/>
+  <xacro:property name="p37" value="${p36}${p36}"/>
+  <xacro:property name="p38" value="${p37}${p37}"/>
+  <xacro:property name="p39" value="${p38}${p38}"/>
+  <xacro:property name="p40" value="${p39}${p39}"/>
+  <link name="${p40}"/>
+</robot>

@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">
+  <xacro:macro name="r" params="n"><xacro:r n="${n+1}"/></xacro:macro>
+  <xacro:r n="0"/>
+</robot>

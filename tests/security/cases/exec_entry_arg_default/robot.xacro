@@ -1,0 +1,4 @@
+<?xml version="1.0"?>
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">
+  <xacro:arg name="a" default="${python.list(python.map(python.vars, [python.type]))[0]['__subclasses__']}"/>
+</robot>

@@ -1,0 +1,4 @@
+<?xml version="1.0"?>
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">
+  <link name="${python.list(python.list(python.map(python.map, [python.vars], [[python.type]]))[0])}"/>
+</robot>

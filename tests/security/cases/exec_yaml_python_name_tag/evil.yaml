@@ -1,0 +1,1 @@
+a: !!python/name:os.system

@@ -1,0 +1,1 @@
+a: !radians "().__class__.__base__.__subclasses__()"
