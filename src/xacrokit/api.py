@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import sys
+import gc
 import _thread   # not threading: its import is a measurable part of start-up
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
@@ -129,9 +130,11 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
         ctx.observe(observer)
     ctx.filestack.append(name)
     try:
-        document = parse_source(source)
-        ctx.documents[opened or "<string>"] = document
-        expanded = run_deep(Expander(ctx).expand_document, document)
+        def parse_and_expand() -> Document:
+            document = parse_source(source)
+            ctx.documents[opened or "<string>"] = document
+            return Expander(ctx).expand_document(document)
+        expanded = run_deep(parse_and_expand)
     except RecursionError:
         fail("the document is nested too deeply to process", ctx.here, stack=ctx.frame,
              hint="a macro or include probably recurses without end")
@@ -146,10 +149,11 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
 STACK_BYTES = 512 * 1024 * 1024   # address space only; pages are used as deep recursion needs them
 RECURSION_LIMIT = 2_000_000
 _deep = _thread._local()
-# Python's recursion limit is one setting for the whole process; it is raised while at least
-# one expansion runs and put back when the last one ends (the only shared state we keep).
+# Python's recursion limit and the garbage collector's switch are settings of the whole process;
+# they are changed while at least one expansion runs and put back when the last one ends (the
+# only shared state we keep).
 _limit_lock = _thread.allocate_lock()
-_limit_holders: list[int] = [0, 0]   # active expansions, the limit to restore
+_limit_holders: list[int] = [0, 0, 0]   # active expansions, the limit to restore, gc was on
 
 
 def run_deep(function: Callable[..., Any], *args: Any) -> Any:
@@ -194,6 +198,12 @@ def _raise_recursion_limit() -> None:
         if _limit_holders[0] == 0:
             _limit_holders[1] = sys.getrecursionlimit()
             sys.setrecursionlimit(max(RECURSION_LIMIT, _limit_holders[1]))
+            # The cyclic garbage collector is paused too: an expansion allocates many small
+            # objects that stay alive, and each full collection walks them all again (the
+            # cost grows with the square of the document). Reference counting still frees
+            # everything that is not a cycle.
+            _limit_holders[2] = gc.isenabled()
+            gc.disable()
         _limit_holders[0] += 1
 
 
@@ -202,6 +212,8 @@ def _restore_recursion_limit() -> None:
         _limit_holders[0] -= 1
         if _limit_holders[0] == 0:
             sys.setrecursionlimit(_limit_holders[1])
+            if _limit_holders[2]:
+                gc.enable()
 
 
 __all__ = ["Result", "expand_file", "expand_string", "process_file", "process_string",

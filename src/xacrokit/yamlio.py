@@ -64,25 +64,42 @@ def wrap(item: Any) -> Any:
 
 
 def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
-    """A SafeLoader subclass with the unit tags; `evaluate_unit` computes a tag's expression."""
-    import yaml   # imported on first use: most documents load no YAML
+    """A SafeLoader subclass with the unit tags; `evaluate_unit` computes a tag's expression.
 
-    class Loader(yaml.SafeLoader):
-        pass
+    libyaml's parser (CSafeLoader) is used where PyYAML has it: the same safe constructors and
+    resolver (so the same values), read several times faster than the pure-Python parser. Its
+    `pure` twin re-reads a file that fails, so errors keep the reference's wording.
+    """
+    import yaml   # imported on first use: most documents load no YAML
 
     def unit_constructor(factor: float) -> Callable[[yaml.SafeLoader, yaml.Node], float]:
         def construct(loader: yaml.SafeLoader, node: yaml.Node) -> float:
             return float(evaluate_unit(loader.construct_scalar(node))) * factor
         return construct
 
-    for tag, factor in UNIT_TAGS.items():
-        Loader.add_constructor(tag, unit_constructor(factor))
-    return Loader
+    def with_units(base: type) -> type:
+        loader = type("Loader", (base,), {})
+        for tag, factor in UNIT_TAGS.items():
+            loader.add_constructor(tag, unit_constructor(factor))
+        return loader
+
+    pure = with_units(yaml.SafeLoader)
+    if not getattr(yaml, "__with_libyaml__", False):
+        return pure
+    fast = with_units(yaml.CSafeLoader)
+    fast.pure = pure
+    return fast
 
 
 def load(text: str, loader: type, max_items: int) -> Any:
     import yaml
-    data = yaml.load(text, Loader=loader)
+    try:
+        data = yaml.load(text, Loader=loader)
+    except yaml.YAMLError:
+        pure = getattr(loader, "pure", None)
+        if pure is None:
+            raise
+        data = yaml.load(text, Loader=pure)   # fails too, with the reference's message
     size = expanded_size(data, max_items)
     if size > max_items:
         raise ValueError(f"the YAML data expands to more than {max_items} items "

@@ -261,3 +261,28 @@ def test_load_accepts_data_within_limit(loader: type) -> None:
     """The same data is fine when the limit is high enough (1 + 11 + 111 + 1111 = 1234 items)."""
     data = load(ALIAS_BOMB, loader, 2000)
     assert len(data.c) == 10 and data.c[9][9][9] == 10
+
+
+# -- the libyaml fast path -------------------------------------------------------------------
+
+def test_fast_loader_reads_the_same_values_as_the_pure_one() -> None:
+    import yaml
+    text = ("a: 1\nb: [1.5, 'x', true, null, 2e3, 0x1F, 1_000]\nc: {d: !degrees 90, e: !radians 1}\n"
+            "f: &anchor {g: 2}\nh: *anchor\ni: 2001-12-14\nj: ~\nk: 'single' \nl: \"esc\\t\"\n")
+    fast = make_loader(float)
+    if not getattr(yaml, "__with_libyaml__", False):
+        pytest.skip("PyYAML without libyaml")
+    assert issubclass(fast, yaml.CSafeLoader)
+    assert load(text, fast, 1000) == load(text, fast.pure, 1000)
+
+
+def test_a_malformed_file_fails_with_the_pure_loaders_message() -> None:
+    import yaml
+    fast = make_loader(float)
+    text = "a:\n  y: [0.1, 0.3\n  z: 0.1\n"
+    with pytest.raises(yaml.YAMLError) as fast_error:
+        load(text, fast, 1000)
+    with pytest.raises(yaml.YAMLError) as pure_error:
+        load(text, getattr(fast, "pure", fast), 1000)
+    assert str(fast_error.value) == str(pure_error.value)
+    assert "expected ',' or ']'" in str(fast_error.value)
