@@ -107,6 +107,9 @@ class Context:
         self.scope_owners: dict[str, int] = {}   # see symbols.Scope: lookup shortcuts
         self.scope_fills = 0
         self.output_chars = 0
+        # id(child list) -> the starts of the expansions going on in it (Expander.expand_into),
+        # innermost last; comment removal stops at the last one
+        self.floors: dict[int, list[int]] = {}
         self.diagnostics = 0
         self.diagnostic_chars = 0
         self.empty_builtins: dict[str, Any] = {}   # every scope's __builtins__ (one per run)
@@ -343,10 +346,20 @@ class Context:
             for index in range(len(holder) - 1, -1, -1):
                 if holder[index] is marker:
                     del holder[index]
+                    self._shift_floors(holder, index)
                     break
             self.marker_list = None
         self.marker_generation += 1
         return self.marker_generation
+
+    def _shift_floors(self, holder: list, index: int) -> None:
+        """A node before some expansions' starts left the list: they start one earlier."""
+        floors = self.floors.get(id(holder)) if self.floors else None
+        if floors:
+            at = len(floors) - 1
+            while at >= 0 and floors[at] > index:
+                floors[at] -= 1
+                at -= 1
 
     def place_marker(self, generation: int, children: list) -> None:
         if generation == self.marker_generation and self.marker_list is None:

@@ -52,6 +52,37 @@ class Expander:
 
     def eval_element(self, node: Element, macros: Scope, symbols: Scope) -> Element:
         """A new element: attributes evaluated (xacro:* dropped), children expanded (xacro's eval_all)."""
+        element = Element(node.tag, self.eval_attributes(node, symbols), [], node.pos, self.ctx.frame)
+        self.expand_children(node.children, element, macros, symbols)
+        return element
+
+    def expand_into(self, node: Element, container: Element, macros: Scope,
+                    symbols: Scope) -> dict[str, str]:
+        """What eval_element + adopting its children does, without the copy: the children are
+        expanded straight into `container`, with comment removal stopping where they start (as
+        if they were in an element of their own). Recursive macros stay linear this way.
+        Returns the element's evaluated attributes."""
+        return self.expand_into_at(node, container, macros, symbols)[0]
+
+    def expand_into_at(self, node: Element, container: Element, macros: Scope,
+                       symbols: Scope) -> tuple[dict[str, str], int]:
+        """expand_into, also returning where the expanded children start in the list now."""
+        out = container.children
+        # a stand-in for the element the reference builds: its own attributes (xacro:attribute
+        # writes there and is discarded with it), the caller's child list
+        stand_in = Element(node.tag, self.eval_attributes(node, symbols), out, node.pos, self.ctx.frame)
+        floors = self.ctx.floors.setdefault(id(out), [])
+        floors.append(len(out))   # kept right by Context.move_marker when nodes before it go
+        try:
+            self.expand_children(node.children, stand_in, macros, symbols)
+        finally:
+            start = floors.pop()
+            if not floors:
+                del self.ctx.floors[id(out)]
+        return stand_in.attrs, start
+
+    def eval_attributes(self, node: Element, symbols: Scope) -> dict[str, str]:
+        """The attributes of an output element: evaluated, xacro:* and xmlns:xacro dropped."""
         ctx = self.ctx
         ctx.elements += 1
         if ctx.elements > ctx.options.max_elements:
@@ -70,9 +101,7 @@ class Expander:
                 ctx.count_output(len(value), node.pos)
             attrs[name] = value
         attrs.pop("xmlns:xacro", None)
-        element = Element(node.tag, attrs, [], node.pos, ctx.frame)
-        self.expand_children(node.children, element, macros, symbols)
-        return element
+        return attrs
 
     def expand_children(self, nodes: list, container: Element, macros: Scope, symbols: Scope) -> None:
         ctx = self.ctx
@@ -123,17 +152,20 @@ class Expander:
 
     # -- comment removal before xacro tags ---------------------------------------------------
 
-    def remove_previous_comments(self, out: list, has_next: bool) -> int | None:
-        """Drop the comments directly before a xacro tag, as the reference does.
+    def remove_previous_comments(self, out: list, has_next: bool, end: int | None = None) -> int | None:
+        """Drop the comments directly before a xacro tag (before `end`, default: the end of
+        `out`), as the reference does; never below the floor of `out` (see expand_into).
 
         Returns the marker generation to place after the tag's output (None: no marker).
         """
-        index = len(out) - 1
-        while index >= 0:
+        floors = self.ctx.floors.get(id(out)) if self.ctx.floors else None
+        floor = floors[-1] if floors else 0
+        index = (len(out) if end is None else end) - 1
+        while index >= floor:
             node = out[index]
             if node.kind == TEXT and node.data.isspace() and node.data.count("\n") <= 1:
                 index -= 1
-            if index >= 0 and out[index].kind == COMMENT:
+            if index >= floor and out[index].kind == COMMENT:
                 del out[index]
                 index -= 1
             else:
@@ -279,8 +311,7 @@ class Expander:
         if node.tag == "xacro:unless":
             keep = not keep
         if keep:
-            scratch = self.eval_element(node, macros, symbols)
-            ctx.adopt(scratch.children, container.children)
+            self.expand_into(node, container, macros, symbols)
         self.finish(marker, container.children)
 
     def insert_block(self, node: Element, container: Element, macros: Scope, symbols: Scope,
@@ -298,11 +329,10 @@ class Expander:
                  hint=did_you_mean(name, blocks) or
                  ("declare it as *NAME or **NAME in the macro's params" if not blocks else
                   "blocks here: " + ", ".join(blocks)))
-        copy = self.eval_element(block, macros, symbols)
         if content_only:
-            ctx.adopt(copy.children, container.children)
+            self.expand_into(block, container, macros, symbols)
         else:
-            container.children.append(copy)
+            container.children.append(self.eval_element(block, macros, symbols))
 
     def include(self, node: Element, container: Element, macros: Scope, symbols: Scope,
                 has_next: bool) -> None:
@@ -466,12 +496,12 @@ class Expander:
         outer = ctx.frame
         ctx.frame = frame
         try:
-            body = self.eval_element(macro.body, local_macros, local_symbols)
+            attrs, start = self.expand_into_at(macro.body, container, local_macros, local_symbols)
         finally:
             ctx.frame = outer
-        marker = self.remove_previous_comments(container.children, has_next)
-        self.import_namespaces(container, body.attrs, node)
-        ctx.adopt(body.children, container.children)
+        # the comments before the call go after the body is expanded, as in the reference
+        marker = self.remove_previous_comments(container.children, has_next, end=start)
+        self.import_namespaces(container, attrs, node)
         self.finish(marker, container.children)
 
     def _locate_default(self, err: XacroError, macro: Macro, default: str | None, call: Element,

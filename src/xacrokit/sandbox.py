@@ -62,6 +62,24 @@ def _walk_cost(left: Any, right: Any, op: str) -> int:
     return 0
 
 
+def _flat_estimate(value: Any) -> int | None:
+    """A quick bound for the text of a flat list/tuple/set of plain numbers or of strings (the
+    usual case, e.g. a list passed down a recursive macro), computed at C speed; else None."""
+    if not isinstance(value, (list, tuple, set, frozenset)) or not value:
+        return None if value else 2
+    kinds = set(map(type, value))
+    if kinds <= _PLAIN_NUMBERS:
+        if abs(max(value)) < 1 << 63 and abs(min(value)) < 1 << 63:
+            return 2 + 26 * len(value)   # no number of these is written in more than 24 characters
+        return None
+    if kinds <= {str}:
+        return 2 + sum(map(len, value)) + 4 * len(value)
+    return None
+
+
+_PLAIN_NUMBERS = {int, float, bool}
+
+
 def _made_by_sandbox(func: Any) -> bool:
     """A lambda written in an expression: its globals are a scope, never a module's dict."""
     return type(func) is types.FunctionType and type(func.__globals__) is not dict
@@ -149,6 +167,9 @@ class Policy:
             return len(value)
         if not isinstance(value, _CONTAINERS):
             return 24
+        flat = _flat_estimate(value)
+        if flat is not None:
+            return flat
         limit = self.limits.max_string
         total = 0
         stack = [(value, 1)]

@@ -878,3 +878,39 @@ def test_conditional_and_element_output_positions() -> None:
     kept, made = root.elements()
     assert at(kept.pos) == ("c.xacro", 3, 3) and kept.frame is None
     assert at(made.pos) == ("c.xacro", 5, 1) and made.tag == "made"
+
+
+# -- direct expansion of macro bodies, conditionals and **blocks (no copy per level) -------------
+
+DEEP = """<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">
+  <xacro:macro name="down" params="n">
+    <!-- level ${n} -->
+    <xacro:if value="${n > 0}">
+      <l n="${n}"/>
+      <!-- before the call -->
+      <xacro:down n="${n - 1}"/>
+    </xacro:if>
+  </xacro:macro>
+  <!-- removed: directly before a xacro tag -->
+  <xacro:down n="3"/>
+  <after/>
+</robot>"""
+
+
+def test_recursive_expansion_keeps_the_references_comment_rules() -> None:
+    text = process_string(DEEP)
+    # the comment directly before each recursive call goes; the first comment of each body,
+    # directly before the xacro:if of that body, goes too; the one before the top call goes
+    assert "before the call" not in text
+    assert "removed: directly" not in text
+    assert "level" not in text
+    assert [line.strip() for line in text.splitlines() if line.strip().startswith("<l ")] == [
+        '<l n="3"/>', '<l n="2"/>', '<l n="1"/>']
+    assert text.index('<l n="1"/>') < text.index("<after/>")
+
+
+def test_attribute_inside_a_conditional_in_a_macro_does_not_reach_the_caller() -> None:
+    doc = ('<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r"><xacro:macro name="m">'
+           '<xacro:if value="1"><xacro:attribute name="a" value="x"/><c/></xacro:if></xacro:macro>'
+           '<p><xacro:m/></p></robot>')
+    assert "<p>" in process_string(doc) and 'a="x"' not in process_string(doc)
