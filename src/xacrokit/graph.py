@@ -77,9 +77,8 @@ def render_with_dot(dot_text: str, fmt: str, path: str) -> None:
 
 def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     """`xacrokit graph FILE [-o tree.dot|.gv|.svg|.png|.pdf]`: DOT on stdout without -o."""
-    from .cli import (EXIT_ERROR, EXIT_OK, diagnostic_printer, guarded, input_parser,
-                      parse_input_args, write_output)
-    from .urdf import load_file
+    from .cli import EXIT_ERROR, EXIT_OK, input_parser, parse_input_args, write_output
+    from .urdf import robot_for_tool
     parser = input_parser("xacrokit graph", "Draw the kinematic tree: links as boxes, joints as "
                           "edges labelled with their type and origin.")
     parser.add_argument("-o", dest="output", metavar="FILE",
@@ -93,16 +92,8 @@ def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
         stderr.write(f"xacrokit graph: error: cannot tell the format of '{options.output}': "
                      "use .dot, .gv, .svg, .png or .pdf\n")
         return EXIT_ERROR
-    ok, parsed = guarded(stderr, lambda: load_file(
-        options.input, mappings, packages=dict(options.package), root_dir=options.root_dir,
-        on_warning=diagnostic_printer(stderr))[1])
-    if not ok:
-        return EXIT_ERROR
-    ok, dot_text = guarded(stderr, lambda: to_dot(parsed.robot) if parsed.robot is not None else None)
-    if not ok:
-        return EXIT_ERROR
+    dot_text = robot_for_tool(options, mappings, stderr, to_dot)
     if dot_text is None:
-        stderr.write("\n".join(f.render() for f in parsed.findings) + "\n")
         return EXIT_ERROR
     try:
         if extension in RENDERED_FORMATS:

@@ -93,24 +93,16 @@ def render(info: dict[str, Any]) -> str:
 
 def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     """`xacrokit info FILE [name:=value ...]`: 0, or 2 when the file cannot be expanded or is not a URDF."""
-    from .cli import EXIT_ERROR, EXIT_OK, diagnostic_printer, guarded, input_parser, parse_input_args
-    from .urdf import load_file
+    from .cli import EXIT_ERROR, EXIT_OK, input_parser, parse_input_args
+    from .urdf import robot_for_tool
     parser = input_parser("xacrokit info", "Summarise the robot a xacro (or URDF) file describes.")
     parser.add_argument("--format", choices=["text", "json"], default="text",
                         help="text (default) or json")
     options, mappings, code = parse_input_args(parser, argv, stdout, stderr)
     if options is None:
         return code
-    ok, parsed = guarded(stderr, lambda: load_file(
-        options.input, mappings, packages=dict(options.package), root_dir=options.root_dir,
-        on_warning=diagnostic_printer(stderr))[1])
-    if not ok:
-        return EXIT_ERROR
-    ok, info = guarded(stderr, lambda: summary(parsed.robot) if parsed.robot is not None else None)
-    if not ok:
-        return EXIT_ERROR
+    info = robot_for_tool(options, mappings, stderr, summary)
     if info is None:
-        stderr.write("\n".join(f.render() for f in parsed.findings) + "\n")
         return EXIT_ERROR
     if options.format == "json":
         import json

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, field
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator, Mapping
 
 from .dom import CDATA, MARKER, TEXT, Element
 from .errors import excerpt, render_stack
@@ -943,3 +943,23 @@ def load_file(path: Any, mappings: Any = None, *, packages: Any = None, root_dir
     result = expand_file(path, mappings, packages=packages, root_dir=root_dir,
                          on_warning=on_warning or (lambda diagnostic: None))
     return result, parse_result(result)
+
+
+def robot_for_tool(options: Any, mappings: Mapping[str, str], stderr: Any,
+                   use: Callable[[Robot], Any]) -> Any:
+    """For the graph and info commands: expand and parse the input, then `use(robot)`.
+
+    Problems (the file cannot be expanded, it is not a URDF, a bug of ours) are reported on
+    `stderr` and give None; the command then exits 2.
+    """
+    from .cli import diagnostic_printer, guarded
+    ok, parsed = guarded(stderr, lambda: load_file(
+        options.input, mappings, packages=dict(options.package), root_dir=options.root_dir,
+        on_warning=diagnostic_printer(stderr))[1])
+    if not ok:
+        return None
+    if parsed.robot is None:
+        stderr.write("\n".join(f.render() for f in parsed.findings) + "\n")
+        return None
+    ok, value = guarded(stderr, lambda: use(parsed.robot))
+    return value if ok else None
