@@ -22,6 +22,7 @@ from .locate import attribute_name_position, attribute_position, text_position
 from .macros import Macro
 from .source import Frame, Pos
 from .symbols import Scope, boolean, literal
+from .interpolate import evaluate_compiled
 
 XACRO = "xacro:"
 _GLOB = re.compile(r"[*[?]+")
@@ -53,7 +54,8 @@ class Expander:
     def eval_element(self, node: Element, macros: Scope, symbols: Scope) -> Element:
         """A new element: attributes evaluated (xacro:* dropped), children expanded (xacro's eval_all)."""
         element = Element(node.tag, self.eval_attributes(node, symbols), [], node.pos, self.ctx.frame)
-        self.expand_children(node.children, element, macros, symbols)
+        if node.children:
+            self.expand_children(node.children, element, macros, symbols)
         return element
 
     def expand_into(self, node: Element, container: Element, macros: Scope,
@@ -88,14 +90,24 @@ class Expander:
         if ctx.elements > ctx.options.max_elements:
             fail(f"the document expands to more than {ctx.options.max_elements} elements",
                  node.pos, stack=ctx.frame, hint="raise the limit with --max-elements N")
-        attrs: dict[str, str] = {}
         ctx.here = node.pos
+        static = node.static
+        if static is None:
+            static = node.static = _static_attributes(node.attrs)
+        if static is not False:
+            return dict(static) if static else {}
+        attrs: dict[str, str] = {}
+        plans = ctx.plans
         for name, value in node.attrs.items():
             if name.startswith(XACRO):
                 continue
             if "$" in value:
                 try:
-                    value = ctx.text(ctx.eval_text(value, symbols))
+                    plan = plans.get(value)
+                    if type(plan) is tuple:   # a lone ${expr} seen before: straight to it
+                        value = ctx.text(evaluate_compiled(plan[0], plan[1], symbols, ctx))
+                    else:
+                        value = ctx.text(ctx.eval_text(value, symbols))
                 except XacroError as err:
                     raise self._locate(err, node, name)
                 ctx.count_output(len(value), node.pos)
@@ -681,6 +693,14 @@ def _visible_macros(macros: Scope) -> list[tuple[str, Any]]:
                         found.setdefault(f"{key}.{inner}", item)
         scope = scope.parent
     return list(found.items())
+
+
+def _static_attributes(attrs: dict[str, str]) -> Any:
+    """The attributes to copy as they are, or False when any needs evaluating or dropping."""
+    for name, value in attrs.items():
+        if "$" in value or name.startswith(XACRO) or name == "xmlns:xacro":
+            return False
+    return attrs
 
 
 def is_valid_name(name: Any) -> bool:

@@ -26,9 +26,9 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     if plan is _GENERAL:
         return _eval_tokens(text, scope, ctx)
     if type(plan) is tuple:   # a lone ${expr}: its value, typed
-        return _evaluate(plan[0], plan[1], scope, ctx)
+        return evaluate_compiled(plan[0], plan[1], scope, ctx)
     text_of = ctx.text
-    return _joined([part if type(part) is str else text_of(_evaluate(part[0], part[1], scope, ctx))
+    return _joined([part if type(part) is str else text_of(evaluate_compiled(part[0], part[1], scope, ctx))
                     for part in plan], ctx)
 
 
@@ -127,10 +127,10 @@ def _eval_expression(token: Token, scope: Any, ctx: Any) -> Any:
         else:
             _mark(err, token)
         raise err from None
-    return _evaluate(compiled, token, scope, ctx)
+    return evaluate_compiled(compiled, token, scope, ctx)
 
 
-def _evaluate(compiled: Any, token: Token, scope: Any, ctx: Any) -> Any:
+def evaluate_compiled(compiled: Any, token: Token, scope: Any, ctx: Any) -> Any:
     """Run a compiled expression; its failures become XacroErrors marked at `token`."""
     try:
         return ctx.policy.evaluate(compiled, scope)
