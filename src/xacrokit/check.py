@@ -513,7 +513,7 @@ def summary(findings: Sequence[Finding]) -> tuple[int, int]:
 def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     """`xacrokit check FILE [name:=value ...]`: 0 clean, 1 errors (--strict: or warnings), 2 unreadable."""
     from .cli import (EXIT_ERROR, EXIT_FINDINGS, EXIT_OK, diagnostic_printer, guarded,
-                      input_parser, parse_input_args)
+                      input_parser, limit_settings, parse_input_args)
     parser = input_parser("xacrokit check", "Check the robot a xacro (or URDF) file describes: what "
                           "check_urdf rejects, plus physics mistakes, located in the xacro source.")
     parser.add_argument("--format", choices=["text", "json"], default="text",
@@ -528,7 +528,8 @@ def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
 
     def work() -> tuple[Any, list[Finding]]:
         result = expand_file(options.input, mappings, packages=dict(options.package),
-                             root_dir=options.root_dir, on_warning=diagnostic_printer(stderr))
+                             root_dir=options.root_dir, on_warning=diagnostic_printer(stderr),
+                             **limit_settings(options))
         return result, check_result(result, skip_meshes=options.skip_meshes)
     ok, outcome = guarded(stderr, work)
     if not ok:

@@ -369,6 +369,11 @@ def input_parser(prog: str, description: str) -> argparse.ArgumentParser:
                         help="set the root directory to resolve relative paths to")
     parser.add_argument("--package", action="append", type=package_option, default=[],
                         metavar="NAME=DIR", help="where $(find NAME) points (repeatable)")
+    parser.add_argument("--untrusted", action="store_true",
+                        help="the file is not trusted: reads only below its folder, the --package "
+                             "folders and --allow-dir, no environment variables, tighter limits")
+    parser.add_argument("--allow-dir", action="append", default=[], metavar="DIR",
+                        help="a folder untrusted files may also read (repeatable)")
     return parser
 
 
@@ -415,7 +420,8 @@ def run_lint(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     reporter = diagnostic_printer(stderr)
     ok, report = guarded(stderr, lambda: lint_file(options.input, mappings,
                                                    packages=dict(options.package),
-                                                   root_dir=options.root_dir, on_warning=reporter))
+                                                   root_dir=options.root_dir, on_warning=reporter,
+                                                   **limit_settings(options)))
     if not ok:
         return EXIT_ERROR
     for finding in report.findings:
@@ -437,7 +443,8 @@ def run_args(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     ok, result = guarded(stderr, lambda: expand_file(options.input, mappings,
                                                      packages=dict(options.package),
                                                      root_dir=options.root_dir,
-                                                     on_warning=lambda d: None))
+                                                     on_warning=lambda d: None,
+                                                     **limit_settings(options)))
     if not ok:
         return EXIT_ERROR
     rows = args_table(result)

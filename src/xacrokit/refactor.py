@@ -154,8 +154,10 @@ def refactor_text(text: str, *, min_repeat: int = 2, properties: bool = True,
 
 def refactor_file(path: str, mappings: Mapping[str, Any] | None = None, *, min_repeat: int = 2,
                   properties: bool = True, packages: Mapping[str, Any] | None = None,
-                  root_dir: str | None = None, output_name: str | None = None) -> RefactorResult:
-    """Refactor a URDF file; a .xacro (or a file using xacro) is expanded first by our processor."""
+                  root_dir: str | None = None, output_name: str | None = None,
+                  **settings: Any) -> RefactorResult:
+    """Refactor a URDF file; a .xacro (or a file using xacro) is expanded first by our processor
+    (`settings` are expand_file's: trusted=False, allow_dirs, limits)."""
     from .api import expand_file
     from .loader import parse_source, read_source
     opened = os.path.join(root_dir or os.curdir, path)
@@ -164,7 +166,8 @@ def refactor_file(path: str, mappings: Mapping[str, Any] | None = None, *, min_r
     text = source.text
     expanded = path.endswith(".xacro") or needs_expansion(document)
     if expanded:
-        result = expand_file(path, mappings, packages=packages, root_dir=root_dir, on_warning=lambda d: None)
+        result = expand_file(path, mappings, packages=packages, root_dir=root_dir,
+                             on_warning=lambda d: None, **settings)
         text = result.text
         document = parse_source(SourceFile(path, text))
     return refactor_document(document, text, source_name=path, min_repeat=min_repeat,
@@ -173,8 +176,8 @@ def refactor_file(path: str, mappings: Mapping[str, Any] | None = None, *, min_r
 
 def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     """`xacrokit refactor FILE [-o OUT] [--dry-run] [--min-repeat N] [--no-properties]`."""
-    from .cli import (EXIT_ERROR, EXIT_FINDINGS, EXIT_OK, guarded, input_parser, parse_input_args,
-                      write_output)
+    from .cli import (EXIT_ERROR, EXIT_FINDINGS, EXIT_OK, guarded, input_parser, limit_settings,
+                      parse_input_args, write_output)
     parser = input_parser("xacrokit refactor", "Turn a flat URDF (or a .xacro, expanded first) into a "
                           "xacro with macros for repeated parts and properties for repeated constants. "
                           "The result is expanded and compared with the input before anything is written.")
@@ -194,7 +197,7 @@ def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
             return refactor_file(options.input, mappings, min_repeat=options.min_repeat,
                                  properties=not options.no_properties,
                                  packages=dict(options.package), root_dir=options.root_dir,
-                                 output_name=options.output)
+                                 output_name=options.output, **limit_settings(options))
         except OSError as exc:
             return exc
     ok, result = guarded(stderr, work)

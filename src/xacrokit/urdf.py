@@ -937,11 +937,13 @@ def _vector_hint(text: str) -> str | None:
 
 
 def load_file(path: Any, mappings: Any = None, *, packages: Any = None, root_dir: Any = None,
-              on_warning: Any = None) -> tuple[Any, Parsed]:
-    """Expand a xacro (or URDF) file and read its robot; raises XacroError when it cannot expand."""
+              on_warning: Any = None, **settings: Any) -> tuple[Any, Parsed]:
+    """Expand a xacro (or URDF) file and read its robot; raises XacroError when it cannot expand.
+
+    `settings` are expand_file's (trusted=False, allow_dirs, limits)."""
     from .api import expand_file
     result = expand_file(path, mappings, packages=packages, root_dir=root_dir,
-                         on_warning=on_warning or (lambda diagnostic: None))
+                         on_warning=on_warning or (lambda diagnostic: None), **settings)
     return result, parse_result(result)
 
 
@@ -952,10 +954,10 @@ def robot_for_tool(options: Any, mappings: Mapping[str, str], stderr: Any,
     Problems (the file cannot be expanded, it is not a URDF, a bug of ours) are reported on
     `stderr` and give None; the command then exits 2.
     """
-    from .cli import diagnostic_printer, guarded
+    from .cli import diagnostic_printer, guarded, limit_settings
     ok, parsed = guarded(stderr, lambda: load_file(
         options.input, mappings, packages=dict(options.package), root_dir=options.root_dir,
-        on_warning=diagnostic_printer(stderr))[1])
+        on_warning=diagnostic_printer(stderr), **limit_settings(options))[1])
     if not ok:
         return None
     if parsed.robot is None:

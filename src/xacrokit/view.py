@@ -53,7 +53,9 @@ def main(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int:
     if not assets_ready(ASSETS):
         stderr.write(f"xacrokit view: error: the viewer page is not built ({ASSETS}); {BUILD_HINT}\n")
         return EXIT_ERROR
-    source = Source(options.input, mappings, dict(options.package), options.root_dir)
+    from .cli import limit_settings
+    source = Source(options.input, mappings, dict(options.package), options.root_dir,
+                    settings=limit_settings(options))
     try:
         return serve(source, options, stdout, stderr)
     except KeyboardInterrupt:

@@ -27,6 +27,7 @@ class Source:
     packages: Mapping[str, str] = field(default_factory=dict)
     root_dir: str | None = None
     cwd: str = field(default_factory=os.getcwd)
+    settings: Mapping[str, Any] = field(default_factory=dict)   # trusted=False, allow_dirs, limits
 
     @property
     def base(self) -> str:
@@ -156,7 +157,7 @@ class Preview:
         try:
             result = expand_file(self.source.input, dict(self.source.mappings),
                                  packages=dict(self.source.packages), root_dir=self.source.base,
-                                 on_warning=warnings.append)
+                                 on_warning=warnings.append, **dict(self.source.settings))
             urdf = result.text
         except XacroError as err:
             self._failed(error_report(err), [err.file] if err.file else [], started)
