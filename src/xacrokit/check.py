@@ -82,6 +82,9 @@ def check_result(result: Any, *, skip_meshes: bool = False, resolver: Any = None
     if not skip_meshes:
         resolver = resolver if resolver is not None else result.context.resolver
         locate = file_locator(resolver, _input_folder(result))
+        guard = getattr(result.context, "guard", None)
+        if guard is not None:
+            locate = _confined(locate, guard)
     findings.extend(check_robot(parsed.robot, locate))
     return sorted(findings, key=lambda finding: finding.source.order)
 
@@ -469,6 +472,18 @@ def _file(owner: str, kind: str, uri: str, source: Source,
     elif path is not None and not os.path.isfile(path):
         yield _error("mesh", f"the {kind} '{uri}' {owner} does not exist (looked for {path})",
                      source, "check the file name, or pass --skip-meshes")
+
+
+def _confined(locate: Callable[[str], tuple[str | None, str | None]],
+              guard: Any) -> Callable[[str], tuple[str | None, str | None]]:
+    """In untrusted mode, files outside the allowed folders are not looked at (not even whether
+    they exist): the finding says so instead."""
+    def confined(uri: str) -> tuple[str | None, str | None]:
+        path, problem = locate(uri)
+        if path is not None and not guard.allows(path):
+            return None, "it is outside the folders an untrusted file may read (add --allow-dir DIR)"
+        return path, problem
+    return confined
 
 
 def file_locator(resolver: Any, folder: str) -> Callable[[str], tuple[str | None, str | None]]:

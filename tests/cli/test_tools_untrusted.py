@@ -64,3 +64,15 @@ def test_view_session_expands_with_the_given_settings(project: Path) -> None:
     allowed = Preview(Source("robot/robot.xacro", settings={"trusted": False,
                                                             "allow_dirs": [str(project / "outside")]}))
     assert allowed.refresh() is True
+
+
+def test_untrusted_check_does_not_look_at_meshes_outside(project: Path) -> None:
+    (project / "outside" / "m.stl").write_text("solid m\nendsolid m\n")
+    (project / "robot" / "mesh.xacro").write_text(
+        '<robot name="r"><link name="a"><visual><geometry><mesh filename="../outside/m.stl"/>'
+        '</geometry></visual></link></robot>\n')
+    code, out, err = run(["check", "robot/mesh.xacro", "--untrusted"])
+    assert code == 1
+    assert "outside the folders an untrusted file may read" in out + err
+    code, out, err = run(["check", "robot/mesh.xacro"])
+    assert "outside the folders" not in out + err
