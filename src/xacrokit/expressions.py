@@ -162,7 +162,6 @@ class _Rewriter:
         self.special = {ast.NamedExpr: self.visit_NamedExpr, ast.Attribute: self.visit_Attribute,
                         ast.Call: self.visit_Call, ast.BinOp: self.visit_BinOp,
                         ast.comprehension: self.visit_comprehension,
-                        ast.FormattedValue: self.visit_FormattedValue,
                         ast.JoinedStr: self.visit_JoinedStr, ast.Compare: self.visit_Compare,
                         ast.Subscript: self.visit_Subscript,
                         ast.GeneratorExp: self.visit_GeneratorExp}
@@ -262,32 +261,21 @@ class _Rewriter:
         return _located(ast.BoolOp(op=ast.And(), values=[self._call(_TICK, [cost], node), node]), node)
 
     def visit_JoinedStr(self, node: ast.JoinedStr) -> ast.AST:
-        # f'{a}{b}': the pieces are formatted one by one and joined with a size check
-        pieces = []
+        # f'{a}{b}': each field is formatted by the format helper and the pieces are joined one
+        # at a time with a size check, so no more than the limit is ever held
+        joined: ast.AST = _located(ast.Constant(""), node)
         for value in node.values:
             _check_node(value)
-            if type(value) is ast.FormattedValue:
-                pieces.append(self._formatted(value))
-            else:
-                pieces.append(value)
-        # joined one piece at a time, so no more than the limit is ever held
-        joined: ast.AST = _located(ast.Constant(""), node)
-        for piece in pieces:
+            piece = self._formatted(value) if type(value) is ast.FormattedValue else value
             joined = self._call(_JOIN, [joined, piece], node)
         return joined
 
     def _formatted(self, node: ast.FormattedValue) -> ast.AST:
+        # f"{x:{width}}": the spec (itself an f-string) is built first, so the width is checked
+        # before anything is allocated
         value = self.visit(node.value)
         spec = (self.visit(node.format_spec) if node.format_spec is not None
                 else _located(ast.Constant(""), node))
         conversion = _located(ast.Constant(node.conversion), node)
         return self._call(_FORMAT, [value, conversion, spec], node)
-
-    def visit_FormattedValue(self, node: ast.FormattedValue) -> ast.AST:
-        # f"{x:{width}}": the width is checked before anything is allocated.
-        self.generic_visit(node)
-        spec = node.format_spec if node.format_spec is not None else _located(ast.Constant(""), node)
-        conversion = _located(ast.Constant(node.conversion), node)
-        call = self._call(_FORMAT, [node.value, conversion, spec], node)
-        return _located(ast.FormattedValue(value=call, conversion=-1, format_spec=None), node)
 

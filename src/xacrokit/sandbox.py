@@ -133,8 +133,8 @@ class Policy:
             # never let Python fall back to the real builtins for a scope that lost its own
             dict.__setitem__(scope, "__builtins__", {})
         result = types.FunctionType(compiled.code, scope)(*helpers)
-        if type(result) is str and len(result) > self.limits.max_string:   # f-strings join unchecked
-            self._check_result(result)
+        if type(result) is str and len(result) > self.limits.max_string:
+            self._check_result(result)   # a last check of what the expression gives back
         return result
 
     def text(self, value: Any) -> str:
@@ -269,13 +269,13 @@ class Policy:
                                    types.WrapperDescriptorType)):
             # dict.pop(scope, '__builtins__') and friends: scopes change only through xacro
             raise SandboxError(f"calling {_callable_name(func)} on a xacro namespace is not allowed")
-        if func is map or func is filter:
-            self.charge(100)   # each lazy map/filter is memory until consumed
         if id(func) in _CONSUMERS:
             self.charge(sum(len(a) for a in args if hasattr(type(a), "__len__")))
-            if (func is map or func is filter) and args:
-                # map/filter call their function themselves: it must pass the policy per call
-                args = (self._guarded(args[0]),) + args[1:]
+            if func is map or func is filter:
+                self.charge(100)   # each lazy map/filter is memory until consumed
+                if args:
+                    # map/filter call their function themselves: it must pass the policy per call
+                    args = (self._guarded(args[0]),) + args[1:]
             elif func is sum:
                 self._check_sum(args)
         if "key" in kwargs and self._calls_key(func):
@@ -581,7 +581,7 @@ def checked_math() -> dict[str, Any]:
 
     def prod(iterable: Any, *, start: Any = 1) -> Any:
         items = list(iterable)
-        if not all(type(i) in _NUMBER_TYPES for i in items + [start]):
+        if not all(type(i) in _NUMBERS for i in items + [start]):
             raise SandboxError("math.prod() takes only numbers in expressions")
         _check_bits(items + [start], "math.prod()")
         return math.prod(items, start=start)
@@ -595,7 +595,6 @@ def checked_math() -> dict[str, Any]:
     return names
 
 
-_NUMBER_TYPES = (int, float, bool, complex)
 _MATH_BITS = 1 << 16
 
 
@@ -606,11 +605,9 @@ def _check_bits(numbers: list, what: str) -> None:
                            f"(the limit is {_MATH_BITS})")
 
 
+@trusted
 def checked_round(number: Any, ndigits: Any = None) -> Any:
     """round(), refusing digit counts whose power of ten alone would be enormous."""
     if type(ndigits) is int and abs(ndigits) > 5000:
         raise SandboxError(f"round() to {ndigits} digits is not allowed (at most 5000)")
     return round(number) if ndigits is None else round(number, ndigits)
-
-
-checked_round.xacro_callable = True   # type: ignore[attr-defined]
