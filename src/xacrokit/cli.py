@@ -44,6 +44,17 @@ def package_option(text: str) -> tuple[str, str]:
     return name, folder
 
 
+def add_source_options(parser: argparse.ArgumentParser) -> None:
+    """Where packages are and how far the file is trusted: the expansion and every tool take these."""
+    parser.add_argument("--package", action="append", type=package_option, default=[],
+                        metavar="NAME=DIR", help="where $(find NAME) points (repeatable)")
+    parser.add_argument("--untrusted", action="store_true",
+                        help="the file is not trusted: reads only below its folder, the --package "
+                             "folders and --allow-dir, no environment variables, tighter limits")
+    parser.add_argument("--allow-dir", action="append", default=[], metavar="DIR",
+                        help="a folder untrusted files may also read (repeatable)")
+
+
 def expand_parser(prog: str) -> argparse.ArgumentParser:
     import argparse
     parser = argparse.ArgumentParser(prog=prog, usage=f"{prog} [options] <input> [name:=value ...]",
@@ -63,13 +74,7 @@ def expand_parser(prog: str) -> argparse.ArgumentParser:
     parser.add_argument("--verbosity", metavar="level", dest="verbosity", type=int,
                         help="set verbosity level (0 quiet, 1 default, 2 stack traces, "
                              "3 log top-level properties, 4 log all properties)")
-    parser.add_argument("--package", action="append", type=package_option, default=[],
-                        metavar="NAME=DIR", help="where $(find NAME) points (repeatable)")
-    parser.add_argument("--untrusted", action="store_true",
-                        help="the file is not trusted: reads only below its folder, the --package "
-                             "folders and --allow-dir, no environment variables, tighter limits")
-    parser.add_argument("--allow-dir", action="append", default=[], metavar="DIR",
-                        help="a folder untrusted files may also read (repeatable)")
+    add_source_options(parser)
     parser.add_argument("--cache", metavar="DIR", default=None,
                         help="reuse the output of an earlier identical run when no input changed "
                              "(default: $XACROKIT_CACHE; unset means no cache)")
@@ -110,7 +115,7 @@ def limit_settings(options: argparse.Namespace) -> dict[str, Any]:
 
 def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
                allow_lint: bool = False) -> int:
-    quick = cache_hit(argv, stdout, stderr)
+    quick, looked = cache_hit(argv, stdout, stderr)
     if quick is not None:
         return quick
     try:
@@ -138,7 +143,7 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
     reporter = diagnostic_printer(stderr)
     cached = cache_request(argv, options, verbosity)
     if cached is not None:
-        entry = cached.lookup()
+        entry = None if looked else cached.lookup()   # cache_hit already missed: no second look
         if entry is not None:
             stderr.write(entry["messages"])
             return finish_output(entry["output"], options.output, stdout, stderr)
@@ -251,11 +256,14 @@ def cache_request(argv: Sequence[str], options: argparse.Namespace,
 # Options a cache hit understands without argparse; any other option takes the normal path.
 _QUICK_VALUES = frozenset({"-o", "--cache", "--package", "--root-dir", "--allow-dir"}
                           | {"--" + name.replace("_", "-") for name in LIMITS})
-_QUICK_FLAGS = frozenset({"-q", "--untrusted", "--inorder", "-i"})
+_QUICK_FLAGS = frozenset({"-q", "--untrusted"})
 
 
-def cache_hit(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int | None:
-    """Answer from the compile cache before anything else is imported; None: not a hit."""
+def cache_hit(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> tuple[int | None, bool]:
+    """Answer from the compile cache before anything else is imported.
+
+    Returns (the exit status, True) on a hit, (None, whether the cache was looked at) otherwise.
+    """
     folder = os.environ.get("XACROKIT_CACHE")
     output = root_dir = input_file = None
     packages: dict[str, str] = {}
@@ -267,7 +275,7 @@ def cache_hit(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int | None
             index += 1
         elif token in _QUICK_VALUES:
             if index + 1 >= len(argv) or REMAP in argv[index + 1]:
-                return None
+                return None, False
             value = argv[index + 1]
             if token == "-o":
                 output = value
@@ -278,25 +286,25 @@ def cache_hit(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> int | None
             elif token == "--package":
                 name, sep, path = value.partition("=")
                 if not (name and sep and path):
-                    return None
+                    return None, False
                 packages[name] = path
             index += 2
         elif token in _QUICK_FLAGS:
             trusted = trusted and token != "--untrusted"
             index += 1
         elif token.startswith("-") or input_file is not None:
-            return None
+            return None, False
         else:
             input_file = token
             index += 1
-    if not folder or input_file is None or "-i" in argv or "--inorder" in argv:
-        return None
+    if not folder or input_file is None:
+        return None, False
     request = CachedRequest(folder, argv, input_file, packages, root_dir, trusted)
     entry = request.lookup()
     if entry is None:
-        return None
+        return None, True
     stderr.write(entry["messages"])
-    return finish_output(entry["output"], output, stdout, stderr)
+    return finish_output(entry["output"], output, stdout, stderr), True
 
 
 def diagnostic_printer(stderr: TextIO) -> Callable[[object], None]:
@@ -367,13 +375,7 @@ def input_parser(prog: str, description: str) -> argparse.ArgumentParser:
     parser.add_argument("input", metavar="FILE", help="the .xacro (or .urdf) file")
     parser.add_argument("--root-dir", dest="root_dir", metavar="DIR", default=None,
                         help="set the root directory to resolve relative paths to")
-    parser.add_argument("--package", action="append", type=package_option, default=[],
-                        metavar="NAME=DIR", help="where $(find NAME) points (repeatable)")
-    parser.add_argument("--untrusted", action="store_true",
-                        help="the file is not trusted: reads only below its folder, the --package "
-                             "folders and --allow-dir, no environment variables, tighter limits")
-    parser.add_argument("--allow-dir", action="append", default=[], metavar="DIR",
-                        help="a folder untrusted files may also read (repeatable)")
+    add_source_options(parser)
     return parser
 
 

@@ -17,7 +17,7 @@ from .errors import Diagnostic, XacroError, did_you_mean, fail
 from .expressions import ExpressionError, compile_expression
 from .sandbox import Limits, Policy, SandboxError
 from .interpolate import eval_text
-from .loader import parse_file
+from .loader import parse_file, read_source
 from .namespace import Namespace, build_globals, exposed_callables
 from .packages import InvalidPackageName, PackageNotFound, PackageResolver
 from .source import Frame, Pos
@@ -233,12 +233,7 @@ class Context:
             self.guard.check(path, path)
         check_readable(path, path)
         try:
-            with open(path, "rb") as handle:
-                raw = handle.read()
-            if self.options.record is not None:
-                self.options.record.read(path, raw)
-            # text mode, as the reference reads it: UTF-8, universal newlines
-            text = raw.decode("utf-8").replace("\r\n", "\n").replace("\r", "\n")
+            text = read_source(path, path, self.options.record).text
         except OSError as exc:
             fail(f"cannot read YAML file '{path}': {exc.strerror}",
                  hint="the path is taken relative to the file being processed")
