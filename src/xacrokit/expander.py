@@ -26,6 +26,7 @@ from .interpolate import evaluate_compiled
 
 XACRO = "xacro:"
 _GLOB = re.compile(r"[*[?]+")
+_SEQUENCES = (list, tuple)
 
 
 class Expander:
@@ -72,7 +73,8 @@ class Expander:
         out = container.children
         # a stand-in for the element the reference builds: its own attributes (xacro:attribute
         # writes there and is discarded with it), the caller's child list
-        stand_in = Element(node.tag, self.eval_attributes(node, symbols), out, node.pos, self.ctx.frame)
+        stand_in = Element(node.tag, self.eval_attributes(node, symbols, stand_in=True), out,
+                           node.pos, self.ctx.frame)
         floors = self.ctx.floors.setdefault(id(out), [])
         floors.append(len(out))   # kept right by Context.move_marker when nodes before it go
         try:
@@ -83,8 +85,15 @@ class Expander:
                 del self.ctx.floors[id(out)]
         return stand_in.attrs, start
 
-    def eval_attributes(self, node: Element, symbols: Scope) -> dict[str, str]:
-        """The attributes of an output element: evaluated, xacro:* and xmlns:xacro dropped."""
+    def eval_attributes(self, node: Element, symbols: Scope, stand_in: bool = False) -> dict[str, str]:
+        """The attributes of an output element: evaluated, xacro:* and xmlns:xacro dropped.
+
+        A stand-in's attributes (see expand_into) are thrown away except its xmlns ones, so a
+        list or tuple there is evaluated but not written as text: the recursive loop idiom
+        passes its shrinking list through `xacro:if value="${items}"` at every level, which
+        would be quadratic. (The one difference: the reference fails there when the list holds
+        an integer too long to write, an attribute nobody sees.)
+        """
         ctx = self.ctx
         ctx.elements += 1
         if ctx.elements > ctx.options.max_elements:
@@ -105,7 +114,10 @@ class Expander:
                 try:
                     plan = plans.get(value)
                     if type(plan) is tuple:   # a lone ${expr} seen before: straight to it
-                        value = ctx.text(evaluate_compiled(plan[0], plan[1], symbols, ctx))
+                        result = evaluate_compiled(plan[0], plan[1], symbols, ctx)
+                        if stand_in and type(result) in _SEQUENCES and not name.startswith("xmlns"):
+                            result = ""
+                        value = ctx.text(result)
                     else:
                         value = ctx.text(ctx.eval_text(value, symbols))
                 except XacroError as err:

@@ -415,6 +415,21 @@ def test_if_not_boolean(value: str, written: str, evaluated: str) -> None:
                            "which is not a boolean expression.")
 
 
+def test_a_list_in_a_conditional_is_not_written_as_text() -> None:
+    # the loop idiom hands its list to xacro:if at every level; writing it out each time would
+    # be quadratic, and the text is thrown away (here it would be over the string limit)
+    body = ('<xacro:property name="items" value="${list(range(2000))}"/>'
+            '<xacro:if value="${items}"><kept n="${len(items)}"/></xacro:if>')
+    assert out(body, max_string_length=5000) == inner('<kept n="2000"/>')
+
+
+def test_a_conditional_still_evaluates_its_other_attributes() -> None:
+    # evaluated for their effects (and errors), as the reference does, though never output
+    body = ('<xacro:property name="items" value="${[1, 2, 3]}"/>'
+            '<xacro:if value="1" side="${items.pop(0)}"/><left n="${len(items)}"/>')
+    assert out(body) == inner('<left n="2"/>')
+
+
 def test_if_missing_value() -> None:
     assert fails("<xacro:unless/>").message == "xacro:unless: missing attribute 'value'"
 
