@@ -115,35 +115,34 @@ def limit_settings(options: argparse.Namespace) -> dict[str, Any]:
 
 def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
                allow_lint: bool = False) -> int:
-    quick, looked = cache_hit(argv, stdout, stderr)
-    if quick is not None:
-        return quick
     try:
         mappings, rest = split_mappings(argv)
     except UsageError as exc:
         stderr.write(f"{prog}: error: {exc}\n")
         return EXIT_ERROR
-    parser = expand_parser(prog)
-    if allow_lint:
-        parser.add_argument("--lint", action="store_true",
-                            help="also report silent mistakes (see `xacrokit lint`) on stderr")
-    try:
-        import contextlib
-        with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
-            options = parser.parse_args(rest)
-    except SystemExit as exc:
-        return EXIT_ERROR if exc.code else EXIT_OK
-    if options.input is None:
-        parser.print_usage(stderr)
-        stderr.write(f"{prog}: error: expected exactly one input file as argument\n")
-        return EXIT_ERROR
+    options = quick_options(rest, allow_lint)
+    if options is None:   # anything unusual (help, errors, abbreviations): argparse decides
+        parser = expand_parser(prog)
+        if allow_lint:
+            parser.add_argument("--lint", action="store_true",
+                                help="also report silent mistakes (see `xacrokit lint`) on stderr")
+        try:
+            import contextlib
+            with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
+                options = parser.parse_args(rest)
+        except SystemExit as exc:
+            return EXIT_ERROR if exc.code else EXIT_OK
+        if options.input is None:
+            parser.print_usage(stderr)
+            stderr.write(f"{prog}: error: expected exactly one input file as argument\n")
+            return EXIT_ERROR
     verbosity = options.verbosity if options.verbosity is not None else 1 + options.verbose
     if options.in_order:
         stderr.write("xacro: in-order processing became default in ROS Melodic. You can drop the option.\n")
     reporter = diagnostic_printer(stderr)
     cached = cache_request(argv, options, verbosity)
     if cached is not None:
-        entry = None if looked else cached.lookup()   # cache_hit already missed: no second look
+        entry = cached.lookup()
         if entry is not None:
             stderr.write(entry["messages"])
             return finish_output(entry["output"], options.output, stdout, stderr)
@@ -178,6 +177,65 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
     if cached is not None:
         cached.store(result.context.env_read, text, "".join(messages))
     return finish_output(text, options.output, stdout, stderr)
+
+
+# The command lines a launch file writes, read without argparse: importing and setting it up
+# is about a third of a small robot's run. Anything else (help, --opt=value, abbreviations,
+# values that look like options, mistakes) goes to argparse, which says what is wrong.
+_QUICK_STRINGS = {"-o": "output", "--root-dir": "root_dir", "--cache": "cache"}
+_QUICK_INTS = {"--verbosity": "verbosity", **{"--" + name.replace("_", "-"): name for name in LIMITS}}
+_QUICK_FLAGS = {"--deps": ("just_deps", True), "--inorder": ("in_order", True),
+                "-i": ("in_order", True), "-q": ("verbosity", 0), "--untrusted": ("untrusted", True)}
+
+
+def quick_options(rest: Sequence[str], allow_lint: bool = False) -> Any:
+    """What `expand_parser(...).parse_args(rest)` gives, for plain command lines; else None."""
+    import types
+    values: dict[str, Any] = {"input": None, "output": None, "just_deps": False, "in_order": False,
+                              "root_dir": None, "verbosity": None, "verbose": 0, "package": [],
+                              "untrusted": False, "allow_dir": [], "cache": None,
+                              **{name: None for name in LIMITS}}
+    if allow_lint:
+        values["lint"] = False
+    index = 0
+    while index < len(rest):
+        token = rest[index]
+        index += 1
+        if not token.startswith("-"):
+            if values["input"] is not None:
+                return None
+            values["input"] = token
+        elif token in _QUICK_FLAGS:
+            name, value = _QUICK_FLAGS[token]
+            values[name] = value
+        elif token == "-v":
+            values["verbose"] += 1
+        elif token == "--lint" and allow_lint:
+            values["lint"] = True
+        elif index < len(rest) and not rest[index].startswith("-"):
+            value = rest[index]
+            index += 1
+            if token in _QUICK_STRINGS:
+                values[_QUICK_STRINGS[token]] = value
+            elif token in _QUICK_INTS:
+                try:
+                    values[_QUICK_INTS[token]] = int(value)   # what argparse's type=int does
+                except ValueError:
+                    return None
+            elif token == "--package":
+                name, sep, folder = value.partition("=")
+                if not (name and sep and folder):
+                    return None
+                values["package"].append((name, folder))
+            elif token == "--allow-dir":
+                values["allow_dir"].append(value)
+            else:
+                return None
+        else:
+            return None
+    if values["input"] is None:
+        return None
+    return types.SimpleNamespace(**values)
 
 
 def finish_output(text: str, output: str | None, stdout: TextIO, stderr: TextIO) -> int:
@@ -253,60 +311,6 @@ def cache_request(argv: Sequence[str], options: argparse.Namespace,
                          not options.untrusted)
 
 
-# Options a cache hit understands without argparse; any other option takes the normal path.
-_QUICK_VALUES = frozenset({"-o", "--cache", "--package", "--root-dir", "--allow-dir"}
-                          | {"--" + name.replace("_", "-") for name in LIMITS})
-_QUICK_FLAGS = frozenset({"-q", "--untrusted"})
-
-
-def cache_hit(argv: Sequence[str], stdout: TextIO, stderr: TextIO) -> tuple[int | None, bool]:
-    """Answer from the compile cache before anything else is imported.
-
-    Returns (the exit status, True) on a hit, (None, whether the cache was looked at) otherwise.
-    """
-    folder = os.environ.get("XACROKIT_CACHE")
-    output = root_dir = input_file = None
-    packages: dict[str, str] = {}
-    trusted = True
-    index = 0
-    while index < len(argv):
-        token = argv[index]
-        if REMAP in token:
-            index += 1
-        elif token in _QUICK_VALUES:
-            if index + 1 >= len(argv) or REMAP in argv[index + 1]:
-                return None, False
-            value = argv[index + 1]
-            if token == "-o":
-                output = value
-            elif token == "--cache":
-                folder = value
-            elif token == "--root-dir":
-                root_dir = value
-            elif token == "--package":
-                name, sep, path = value.partition("=")
-                if not (name and sep and path):
-                    return None, False
-                packages[name] = path
-            index += 2
-        elif token in _QUICK_FLAGS:
-            trusted = trusted and token != "--untrusted"
-            index += 1
-        elif token.startswith("-") or input_file is not None:
-            return None, False
-        else:
-            input_file = token
-            index += 1
-    if not folder or input_file is None:
-        return None, False
-    request = CachedRequest(folder, argv, input_file, packages, root_dir, trusted)
-    entry = request.lookup()
-    if entry is None:
-        return None, True
-    stderr.write(entry["messages"])
-    return finish_output(entry["output"], output, stdout, stderr), True
-
-
 def diagnostic_printer(stderr: TextIO) -> Callable[[object], None]:
     def report(diagnostic: object) -> None:
         severity = getattr(diagnostic, "severity")
@@ -349,8 +353,7 @@ def write_output(text: str, path: str | None, stdout: TextIO) -> None:
         if os.path.exists(folder) and not os.path.isdir(folder):
             raise NotADirectoryError(20, "Not a directory", folder)
         os.makedirs(folder, exist_ok=True)
-    import tempfile
-    handle, temporary = tempfile.mkstemp(dir=folder or ".", prefix=".xacrokit-", suffix=".tmp")
+    handle, temporary = _new_temporary(folder or ".")
     try:
         with os.fdopen(handle, "w", encoding="utf-8") as out:
             out.write(text)
@@ -365,6 +368,17 @@ def write_output(text: str, path: str | None, stdout: TextIO) -> None:
         if os.path.exists(temporary):
             os.unlink(temporary)
         raise
+
+
+def _new_temporary(folder: str) -> tuple[int, str]:
+    """A new private file in `folder` (tempfile.mkstemp's way; that module costs start-up time)."""
+    flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0)
+    while True:
+        path = os.path.join(folder, f".xacrokit-{os.urandom(6).hex()}.tmp")
+        try:
+            return os.open(path, flags, 0o600), path
+        except FileExistsError:   # 48 random bits: practically never
+            continue
 
 
 def input_parser(prog: str, description: str) -> argparse.ArgumentParser:
