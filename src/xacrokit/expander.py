@@ -7,10 +7,8 @@ minidom lists in place, so no sibling list is ever re-scanned (the reference's q
 from __future__ import annotations
 
 import keyword
-import reprlib
 import unicodedata
 import os
-import re
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable
@@ -25,7 +23,6 @@ from .symbols import Scope, boolean, literal
 from .interpolate import evaluate_compiled
 
 XACRO = "xacro:"
-_GLOB = re.compile(r"[*[?]+")
 _SEQUENCES = (list, tuple)
 
 
@@ -306,7 +303,7 @@ class Expander:
             fail("xacro:element: empty name", self.at(node, "xacro:name"), stack=ctx.frame)
         if not isinstance(name, str):
             fail(f"xacro:element: the name must be text, not {type(name).__name__} "
-                 f"({reprlib.repr(name)})",
+                 f"({_short_repr(name)})",
                  self.at(node, "xacro:name"), stack=ctx.frame)
         attrs = {k: v for k, v in node.attrs.items() if k != "xacro:name"}
         renamed = Element(name, attrs, node.children, node.pos)
@@ -412,7 +409,7 @@ class Expander:
         if "\0" in pattern:
             fail("the include file name contains a NUL character", self.at(node, "filename"),
                  stack=ctx.frame)
-        if _GLOB.search(pattern):
+        if "*" in pattern or "[" in pattern or "?" in pattern:   # a glob pattern
             import glob
             names = sorted(glob.glob(pattern))
             if ctx.options.record is not None:
@@ -713,6 +710,11 @@ def _static_attributes(attrs: dict[str, str]) -> Any:
         if "$" in value or name.startswith(XACRO) or name == "xmlns:xacro":
             return False
     return attrs
+
+
+def _short_repr(value: Any) -> str:
+    import reprlib   # only for this message
+    return reprlib.repr(value)
 
 
 def is_valid_name(name: Any) -> bool:

@@ -14,7 +14,8 @@ from __future__ import annotations
 import _ast as ast
 import keyword
 import types
-from functools import lru_cache
+
+from .memo import memoised
 
 TYPE_CHECKING = False
 if TYPE_CHECKING:
@@ -65,7 +66,7 @@ class Compiled:
         self.stores = stores   # uses `name := value`, which defines a property (as in xacro)
 
 
-@lru_cache(maxsize=65536)
+@memoised(65536)
 def compile_expression(source: str) -> Compiled:
     """Parse, check and compile one expression (pure, hence memoised)."""
     text = source.strip()

@@ -5,7 +5,6 @@ Elements know where they start; the rest is recovered lazily, only when a messag
 
 from __future__ import annotations
 
-import re
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any
@@ -13,7 +12,7 @@ if TYPE_CHECKING:
 from .dom import COMMENT
 from .source import Pos, SourceFile
 
-_ENTITY = re.compile(r"&(#[0-9]+|#x[0-9a-fA-F]+|[A-Za-z_][\w.-]*);")
+ENTITY = r"&(#[0-9]+|#x[0-9a-fA-F]+|[A-Za-z_][\w.-]*);"   # compiled when a message needs it
 
 
 def tag_end(text: str, start: int) -> int:
@@ -33,10 +32,12 @@ def tag_end(text: str, start: int) -> int:
 
 def raw_offset(raw: str, decoded_offset: int) -> int:
     """The offset in raw XML text of a character offset in its decoded value (entities are 1 char)."""
+    import re
+    entity = re.compile(ENTITY)
     decoded = 0
     index = 0
     while index < len(raw) and decoded < decoded_offset:
-        match = _ENTITY.match(raw, index) if raw[index] == "&" else None
+        match = entity.match(raw, index) if raw[index] == "&" else None
         index = match.end() if match else index + 1
         decoded += 1
     return index

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import builtins
-import re
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable
@@ -57,6 +56,7 @@ def tokenize(text: str, sep: str = ",; ", skip_empty: bool = True) -> list[str]:
     """Split text at any of the separator characters (xacro.tokenize)."""
     # each separator character stands for itself (a class built from raw user text could be
     # made to backtrack without end)
+    import re   # only when a document tokenizes
     parts = re.split("[" + "".join(re.escape(c) for c in sep) + "]", text) if sep else [text]
     return [p for p in parts if p] if skip_empty else parts
 

@@ -13,8 +13,6 @@ every item a builtin consumes is counted against a per-run budget.
 from __future__ import annotations
 
 import math
-import re
-import string
 import types
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
@@ -31,7 +29,6 @@ _NUMBERS = (int, float, bool, complex)
 # builtins that walk their whole first argument: its size is charged to the work budget
 _CONSUMERS = frozenset(id(f) for f in (sorted, list, tuple, set, frozenset, sum, min, max, any,
                                        all, dict, enumerate, zip, reversed, map, filter))
-_FORMAT_NUMBER = re.compile(r"\d+")
 _TEXTS = (str, bytes)
 _SIZED = (str, bytes, list, tuple, dict, set, frozenset, range)
 _LINEAR_SEQUENCE_METHODS = frozenset({"count", "index", "copy", "sort", "reverse", "remove", "insert"})
@@ -116,7 +113,7 @@ class Policy:
         self.allowed_callables = callables or frozenset()
         self.work = 0
         self.depth = 0
-        self.formatter = _SandboxFormatter(self)
+        self.formatter: Any = None   # made on first use (str.format is rare; `string` costs start-up)
         self.helpers = (self.getattr, self.call, self.binop, _no_store, self.tick, self.format,
                         self.compare, self.join)
 
@@ -241,6 +238,8 @@ class Policy:
         raise SandboxError(f"access to attributes of {type(obj).__name__} objects is not allowed")
 
     def _format_method(self, obj: Any, name: str) -> Callable[..., str]:
+        if self.formatter is None:
+            self.formatter = sandbox_formatter(self)
         formatter = self.formatter
         if obj is str:
             if name == "format":
@@ -473,7 +472,7 @@ class Policy:
         limit = self.limits.max_string
         if isinstance(fmt, bytes):
             fmt = fmt.decode("latin-1")
-        numbers = [int(n) for n in _FORMAT_NUMBER.findall(fmt)]
+        numbers = _numbers_in(fmt)
         values = args if isinstance(args, tuple) else (args,)
         estimate = len(fmt) + sum(self.text_estimate(v) for v in values)
         if estimate > limit:
@@ -502,9 +501,23 @@ class Policy:
 
     def check_format_spec(self, spec: str) -> None:
         limit = self.limits.max_string
-        if any(int(n) > limit for n in _FORMAT_NUMBER.findall(spec)):
+        if any(n > limit for n in _numbers_in(spec)):
             raise SandboxError(f"a format width or precision over {limit} is not allowed "
                                "(--max-string-length)")
+
+
+def _numbers_in(text: str) -> list[int]:
+    """The runs of decimal digits in `text`, as numbers (what `re.findall(r"\\d+")` finds)."""
+    numbers: list[int] = []
+    start = None
+    for index, char in enumerate(text + " "):
+        if char.isdecimal():
+            if start is None:
+                start = index
+        elif start is not None:
+            numbers.append(int(text[start:index]))
+            start = None
+    return numbers
 
 
 def _no_store(name: str, value: Any) -> Any:   # pragma: no cover - never reached
@@ -525,38 +538,42 @@ def _callable_name(func: Any) -> str:
     return f"'{name}'" if isinstance(name, str) else f"a {type(func).__name__} object"
 
 
-class _SandboxFormatter(string.Formatter):
-    """str.format whose field lookups ({0.x}, {0[k]}) follow the sandbox's rules."""
+def sandbox_formatter(policy: Policy) -> Any:
+    """A str.format whose field lookups ({0.x}, {0[k]}) follow the sandbox's rules."""
+    import string   # only when an expression formats: it imports `re`
 
-    def __init__(self, policy: Policy) -> None:
-        self.policy = policy
-        self.total = 0
+    class _SandboxFormatter(string.Formatter):
+        def __init__(self, policy: Policy) -> None:
+            self.policy = policy
+            self.total = 0
 
-    def get_field(self, field_name: str, args: Any, kwargs: Any) -> Any:
-        first, rest = _field_name_split(field_name)
-        obj = self.get_value(first, args, kwargs)
-        for is_attr, key in rest:
-            obj = self.policy.getattr(obj, key) if is_attr else obj[key]
-        return obj, first
+        def get_field(self, field_name: str, args: Any, kwargs: Any) -> Any:
+            first, rest = _field_name_split(field_name)
+            obj = self.get_value(first, args, kwargs)
+            for is_attr, key in rest:
+                obj = self.policy.getattr(obj, key) if is_attr else obj[key]
+            return obj, first
 
-    def format_field(self, value: Any, format_spec: str) -> Any:
-        self.policy.check_format_spec(format_spec)
-        self.policy.check_text_size(value)
-        text = super().format_field(value, format_spec)
-        self.total += len(text)
-        if self.total > self.policy.limits.max_string:
-            raise SandboxError(f"str.format() would build more than {self.policy.limits.max_string} "
-                               "characters (--max-string-length)")
-        return text
+        def format_field(self, value: Any, format_spec: str) -> Any:
+            self.policy.check_format_spec(format_spec)
+            self.policy.check_text_size(value)
+            text = super().format_field(value, format_spec)
+            self.total += len(text)
+            if self.total > self.policy.limits.max_string:
+                raise SandboxError(f"str.format() would build more than {self.policy.limits.max_string} "
+                                   "characters (--max-string-length)")
+            return text
 
-    def vformat(self, format_string: str, args: Any, kwargs: Any) -> str:
-        outer, self.total = self.total, len(format_string)
-        try:
-            result = super().vformat(format_string, args, kwargs)
-        finally:
-            self.total = outer
-        self.policy._check_result(result)
-        return result
+        def vformat(self, format_string: str, args: Any, kwargs: Any) -> str:
+            outer, self.total = self.total, len(format_string)
+            try:
+                result = super().vformat(format_string, args, kwargs)
+            finally:
+                self.total = outer
+            self.policy._check_result(result)
+            return result
+
+    return _SandboxFormatter(policy)
 
 
 def _field_name_split(field_name: str) -> tuple[Any, Iterable[tuple[bool, Any]]]:

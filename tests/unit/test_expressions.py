@@ -385,9 +385,7 @@ def test_parser_exhaustion_has_a_message() -> None:
 def test_compile_is_memoised() -> None:
     """The same text gives the same Compiled object (it is a pure function of the text)."""
     first = compile_expression("memo_probe + 1")
-    before = compile_expression.cache_info().hits
     assert compile_expression("memo_probe + 1") is first
-    assert compile_expression.cache_info().hits == before + 1
 
 
 def test_memo_is_keyed_on_exact_text() -> None:

@@ -118,3 +118,48 @@ def test_memoised_returns_same_tuple_object() -> None:
     first = lex(text)
     assert isinstance(first, tuple)
     assert lex(text) is first
+
+
+# -- the hand-written lexer against the regular expressions it stands for --------------------
+
+import re  # noqa: E402
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+SPEC_RULES = (
+    (ESCAPE, re.compile(r"\$\$+(\{|\()")),
+    (EXPR, re.compile(r"\$\{[^\}]*\}")),
+    (EXTENSION, re.compile(r"\$\([^\)]*\)")),
+    (TEXT, re.compile(r"[^$]+|\$[^{($]+|\$$")),
+)
+
+
+def spec_lex(text: str) -> list[tuple[int, str, int]]:
+    """xacro 2.1.1's token rules as regular expressions, tried in order at each position."""
+    tokens, pos = [], 0
+    while pos < len(text):
+        for kind, rule in SPEC_RULES:
+            match = rule.match(text, pos)
+            if match:
+                value = match.group(0)
+                value = value[2:-1] if kind in (EXPR, EXTENSION) else value[1:] if kind == ESCAPE else value
+                tokens.append((kind, value, pos))
+                pos = match.end()
+                break
+        else:
+            tokens.append((INVALID, text[pos:], pos))
+            break
+    return tokens
+
+
+@settings(max_examples=3000, deadline=None)
+@given(st.text(alphabet="${}()ab \n", max_size=24))
+def test_lexer_equals_the_regular_expression_rules(text: str) -> None:
+    assert [tuple(t) for t in lex(text)] == spec_lex(text)
+
+
+@pytest.mark.parametrize("text", ["$", "a$", "$\n", "$$", "$$x", "${", "$(", "$$$", "${a", "$(a}",
+                                  "$a{b}", "x$$$(y)", "$}{", "${}}", "$)(", "\n$\n"])
+def test_lexer_equals_the_rules_at_the_edges(text: str) -> None:
+    assert [tuple(t) for t in lex(text)] == spec_lex(text)

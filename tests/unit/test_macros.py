@@ -157,3 +157,37 @@ def test_signature_normalises_operators() -> None:
     macro = Macro("m")
     macro.define(_body("a=1"), "a=1", None)
     assert macro.signature() == "a:=1"
+
+
+# -- the hand-written parameter matcher against the regular expression it stands for ---------
+
+import re  # noqa: E402
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from xacrokit.macros import match_param_with_default  # noqa: E402
+
+SPEC_DEFAULT = r"""\$\{.*?\}|\$\(.*?\)|(?:'.*?'|\".*?\"|[^\s'\"]+)+|"""
+SPEC_PARAM = re.compile(r"^\s*([^\s:=]+?)\s*:?=\s*(\^\|?)?(" + SPEC_DEFAULT + r")(?:\s+|$)(.*)")
+
+
+def spec_match(text: str) -> tuple[str, str | None, str, str] | None:
+    match = SPEC_PARAM.match(text)
+    return match.groups() if match else None   # type: ignore[return-value]
+
+
+@settings(max_examples=5000, deadline=None)
+@given(st.text(alphabet="ab :=^|'\"${}()\n\t\u00a0", max_size=20))
+def test_param_matcher_equals_the_regular_expression(text: str) -> None:
+    assert match_param_with_default(text) == spec_match(text)
+
+
+@pytest.mark.parametrize("text", [
+    "a:=1", "a:=1 b", " a := ^|x rest", "a=^", "a:=^|", "a:=${x y} b", "a:=${x}y} b",
+    "a:=$(arg x) b", "a:='x y' b", "a:='x'\"y z\"w b", "a:='open", "a:= 'open", "a:=''", "a:=",
+    "a:=\n b", "a:=1\nb c\nd", "a:x", "=1", "a :=1", "a:=^|${}", "a:=${", "a:=x'y' z",
+    "a:=" + "'b'" * 200 + " c",
+])
+def test_param_matcher_equals_the_expression_on_edges(text: str) -> None:
+    assert match_param_with_default(text) == spec_match(text)
