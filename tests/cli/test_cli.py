@@ -126,6 +126,25 @@ def test_success_prints_the_document_and_nothing_else(project: Path, command: st
     assert "Traceback" not in result.stderr
 
 
+# what a launch file's plain run must not import: each costs start-up time at every launch
+# (argparse and tempfile are for unusual command lines; re, string and functools for rare features)
+START_UP_FREE = ["argparse", "tempfile", "shutil", "re", "string", "functools", "collections",
+                 "typing", "threading", "yaml"]
+
+
+@pytest.mark.parametrize("args", [["good.xacro"], ["good.xacro", "-o", "out.urdf", "prefix:=q_"],
+                                  ["-q", "good.xacro", "--inorder"]])
+def test_a_plain_run_imports_only_what_it_needs(project: Path, args: list[str]) -> None:
+    code = (f"import sys; sys.argv = {[str(XACRO)] + args!r}\n"
+            "try:\n    exec(compile(open(sys.argv[0]).read(), sys.argv[0], 'exec'), {'__name__': '__main__'})\n"
+            "except SystemExit as e:\n    assert not e.code, e.code\n"
+            f"print('LOADED', [m for m in {START_UP_FREE!r} if m in sys.modules], file=sys.stderr)\n")
+    result = subprocess.run([sys.executable, "-c", code], cwd=project, env=clean_env(),
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert "LOADED []" in result.stderr, result.stderr
+
+
 @needs_reference
 @pytest.mark.parametrize("command", COMMANDS)
 @pytest.mark.parametrize("file", ["good.xacro", "proj/urdf/main.xacro"])
