@@ -15,7 +15,8 @@ demo: $(VENV)/.installed
 
 venv: $(VENV)/.installed
 
-$(VENV)/.installed: pyproject.toml
+# the bin/ scripts are copied into the venv when installed: a change to them reinstalls
+$(VENV)/.installed: pyproject.toml bin/xacro bin/xacrokit
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --disable-pip-version-check -e .
 	@touch $@

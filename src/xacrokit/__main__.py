@@ -1,5 +1,7 @@
 """`python -m xacrokit`: the xacrokit command."""
 
-from .cli import main
+import sys
 
-raise SystemExit(main())
+from .cli import command, main
+
+command(main, sys.argv[1:])

@@ -512,6 +512,24 @@ def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None,
     return run_expand(argv, "xacrokit", stdout, stderr, allow_lint=True)
 
 
+def command(entry: Callable[[], int], argv: Sequence[str]) -> None:
+    """Run a console script's entry point and exit with its status.
+
+    An expansion exits without tearing the interpreter down: freeing every object of a big
+    document one by one, then every module, costs more than some whole expansions (about
+    15 ms for PR2). Its output is flushed first; the tools (view runs threads) exit normally.
+    """
+    code = entry()
+    if argv and argv[0] in SUBCOMMANDS:
+        sys.exit(code)
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except Exception:   # a closed pipe, say: the normal exit reports it as Python does
+        sys.exit(code)
+    os._exit(code)
+
+
 def xacro_main(argv: Sequence[str] | None = None, stdout: TextIO | None = None,
                stderr: TextIO | None = None) -> int:
     """`xacro ...`: the drop-in command, printing only what the reference prints."""

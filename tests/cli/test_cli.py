@@ -132,17 +132,43 @@ START_UP_FREE = ["argparse", "tempfile", "shutil", "re", "string", "functools", 
                  "typing", "threading", "yaml"]
 
 
+def run_script_reporting(script: Path, args: list[str], cwd: Path, report: str) -> subprocess.CompletedProcess:
+    """Run a console script in a Python that prints `report` (an expression) on stderr as it
+    exits, by os._exit (the expansion's fast exit) or by SystemExit; `EXIT` says which."""
+    code = (f"import os, sys\nsys.argv = {[str(script)] + args!r}\nreal_exit = os._exit\n"
+            f"def fast_exit(code):\n    print('EXIT fast', {report}, file=sys.stderr)\n"
+            "    sys.stderr.flush()\n    real_exit(code)\n"
+            "os._exit = fast_exit\n"
+            "try:\n    exec(compile(open(sys.argv[0]).read(), sys.argv[0], 'exec'), {'__name__': '__main__'})\n"
+            f"except SystemExit:\n    print('EXIT normal', {report}, file=sys.stderr)\n    raise\n")
+    return subprocess.run([sys.executable, "-c", code], cwd=cwd, env=clean_env(),
+                          capture_output=True, text=True, timeout=60)
+
+
 @pytest.mark.parametrize("args", [["good.xacro"], ["good.xacro", "-o", "out.urdf", "prefix:=q_"],
                                   ["-q", "good.xacro", "--inorder"]])
 def test_a_plain_run_imports_only_what_it_needs(project: Path, args: list[str]) -> None:
-    code = (f"import sys; sys.argv = {[str(XACRO)] + args!r}\n"
-            "try:\n    exec(compile(open(sys.argv[0]).read(), sys.argv[0], 'exec'), {'__name__': '__main__'})\n"
-            "except SystemExit as e:\n    assert not e.code, e.code\n"
-            f"print('LOADED', [m for m in {START_UP_FREE!r} if m in sys.modules], file=sys.stderr)\n")
-    result = subprocess.run([sys.executable, "-c", code], cwd=project, env=clean_env(),
-                            capture_output=True, text=True, timeout=60)
+    result = run_script_reporting(XACRO, args, project,
+                                  f"[m for m in {START_UP_FREE!r} if m in sys.modules]")
     assert result.returncode == 0, result.stderr
-    assert "LOADED []" in result.stderr, result.stderr
+    assert "EXIT fast []" in result.stderr, result.stderr
+
+
+@pytest.mark.parametrize("script, args", [(XACRO, ["good.xacro"]), (XACROKIT, ["good.xacro"]),
+                                          (XACROKIT, ["expand", "good.xacro"]),
+                                          (XACRO, ["missing.xacro"])])
+def test_an_expansion_exits_without_teardown_after_flushing(project: Path, script: Path,
+                                                            args: list[str]) -> None:
+    result = run_script_reporting(script, args, project, "''")
+    expected = ours(args, project, command=script.name)
+    assert (result.returncode, result.stdout) == (expected.returncode, expected.stdout)
+    assert "EXIT fast" in result.stderr
+
+
+def test_the_tools_exit_normally(project: Path) -> None:
+    result = run_script_reporting(XACROKIT, ["info", "good.xacro"], project, "''")
+    assert result.returncode == 0, result.stderr
+    assert "EXIT normal" in result.stderr
 
 
 @needs_reference

@@ -223,10 +223,14 @@ def test_the_installed_command_hits_without_argparse(project: Path) -> None:
     first = subprocess.run(argv, cwd=project, env=clean_env(), capture_output=True, text=True, timeout=60)
     assert first.returncode == 0, first.stderr
     plant_marker(project)
-    code = (f"import sys; sys.argv = {[str(a) for a in argv]!r}; import runpy\n"
-            "try:\n    runpy.run_path(sys.argv[0], run_name='__main__')\n"
-            "except SystemExit as e:\n    pass\n"
-            "print('LOADED', 'argparse' in sys.modules, 'xacrokit.expander' in sys.modules, file=sys.stderr)\n")
+    # the expansion ends with os._exit (no teardown): report what is loaded there
+    code = (f"import os, sys; sys.argv = {[str(a) for a in argv]!r}; import runpy\n"
+            "real_exit = os._exit\n"
+            "def report(code):\n"
+            "    print('LOADED', 'argparse' in sys.modules, 'xacrokit.expander' in sys.modules, file=sys.stderr)\n"
+            "    sys.stderr.flush()\n    real_exit(code)\n"
+            "os._exit = report\n"
+            "runpy.run_path(sys.argv[0], run_name='__main__')\n")
     second = subprocess.run([sys.executable, "-c", code], cwd=project, env=clean_env(),
                             capture_output=True, text=True, timeout=60)
     assert second.stdout.startswith(MARKER)
