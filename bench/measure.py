@@ -260,6 +260,19 @@ def growth_per_doubling(n1: int, t1: float, n2: int, t2: float) -> float:
     return (t2 / t1) ** (math.log(2) / math.log(n2 / n1))
 
 
+def fitted_growth(points: Sequence[tuple[int, float]]) -> float | None:
+    """Growth per doubling over all sizes: 2 ** slope of the least-squares line through
+    (log N, log time). One noisy size moves it a little, where it decides a single step."""
+    if len(points) < 2:
+        return None
+    xs = [math.log(n) for n, _ in points]
+    ys = [math.log(t) for _, t in points]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    slope = (sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+             / sum((x - mx) ** 2 for x in xs))
+    return 2 ** slope
+
+
 def geomean(values: Sequence[float]) -> float:
     return math.exp(sum(math.log(v) for v in values) / len(values)) if values else float("nan")
 

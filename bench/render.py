@@ -161,7 +161,13 @@ def family_table(family: dict[str, Any]) -> str:
                      fmt.fmt_mb(ours.get("rss_kb")), fmt.match_cell(r["match"])))
     header = ["N", "reference", "runs", "xacrokit", "runs", "ratio", "growth ref", "growth ours",
               "peak RSS ref", "peak RSS ours", "output"]
-    return table(header, body)
+    text = table(header, body)
+    fit = family.get("fit") or {}
+    if fit.get("ours") is not None:
+        ref = fmt.fmt_growth(fit["ref"]) if fit.get("ref") is not None else "–"
+        text += (f"\n\nGrowth per doubling fitted over all sizes: reference {ref}, "
+                 f"xacrokit {fmt.fmt_growth(fit['ours'])}.")
+    return text
 
 
 def failures_text(family: dict[str, Any]) -> str:
@@ -209,7 +215,9 @@ METHOD = """\
   `args`, `$(find)` through an ament index prefix (`.cache/bench/ament/<robot>`), clean environment
   (PATH, HOME, LANG=C.UTF-8, AMENT_PREFIX_PATH).
 - **Scaling**: generated inputs (`bench/generate.py`, written to `.cache/bench/gen/`); growth per doubling
-  = time(2N)/time(N), interpolated as (t2/t1)^(log 2/log(N2/N1)) between consecutive sizes. A run slower
+  = time(2N)/time(N), interpolated as (t2/t1)^(log 2/log(N2/N1)) between consecutive sizes; the
+  growth target uses 2^slope of the least-squares line through (log N, log time) over all sizes,
+  because on this shared 2-core VM one noisy size moves a single step by ±20%. A run slower
   than the slow-run limit counts as the only sample when the time budget per side and size is spent;
   a size is not run when the extrapolation from the smaller sizes exceeds the limit (marked *est.*);
   runs that exceed the timeout are marked "> T".

@@ -18,8 +18,8 @@ from typing import Any, Callable
 
 from corpus import Robot, clean_env, load_robots
 from generate import FAMILIES, TOP, Family, generate
-from measure import (Case, Plan, Side, SideSpec, alternate_cli, growth_per_doubling, measure,
-                     peak_rss_cli, run_cli, same_output)
+from measure import (Case, Plan, Side, SideSpec, alternate_cli, fitted_growth, growth_per_doubling,
+                     measure, peak_rss_cli, run_cli, same_output)
 import fmt
 import render
 import targets
@@ -201,7 +201,9 @@ def bench_family(settings: Settings, family: Family) -> dict[str, Any]:
         say(f"  {family.name:16} n={n:<7} {fmt.side_cell(row['ref'])} vs {fmt.side_cell(row['ours'])}"
             f"  {fmt.ratio_cell(row['ref'], row['ours'])}  {fmt.match_cell(row['match'])}")
     add_growth(rows)
-    return {"name": family.name, "unit": family.unit, "rows": rows}
+    fit = {label: fitted_growth([(r["n"], r[label]["median"]) for r in rows if r[label]["median"]])
+           for label in ("ref", "ours")}
+    return {"name": family.name, "unit": family.unit, "rows": rows, "fit": fit}
 
 
 def add_growth(rows: list[dict[str, Any]]) -> None:
