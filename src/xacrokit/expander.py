@@ -483,9 +483,11 @@ class Expander:
             params.remove(attr)
             local_symbols.define(attr, self.evaluate(node, attr, value, symbols), lazy=False)
         # The call element's children (the blocks) are expanded in the caller's scope first.
-        call = Element(node.tag, {}, [], node.pos, ctx.frame)
-        self.expand_children(node.children, call, macros, symbols)
-        blocks = [c for c in call.children if c.kind == ELEMENT]
+        blocks: list[Element] = []
+        if node.children:
+            call = Element(node.tag, {}, [], node.pos, ctx.frame)
+            self.expand_children(node.children, call, macros, symbols)
+            blocks = [c for c in call.children if c.kind == ELEMENT]
         used = 0
         for param in list(params):
             if param[0] == "*":

@@ -107,6 +107,7 @@ class _Builder:
         stack: list[list] = [self.top]
         pending_ns: list[tuple[str | None, str | None]] = []
         cdata = [False, False]   # inside a CDATA section, and whether it already has a node
+        qualified: dict[str, str] = {}
 
         def start(name: str, attributes: list[str]) -> None:
             attrs: dict[str, str] = {}
@@ -118,7 +119,9 @@ class _Builder:
                 for i in range(0, len(attributes), 2):
                     key = attributes[i]
                     attrs[key if " " not in key else _qualified(key)] = attributes[i + 1]
-            element = Element(name if " " not in name else _qualified(name), attrs, [],
+            if " " in name:   # expat's 'uri local prefix' (the same string object each time)
+                name = qualified.get(name) or qualified.setdefault(name, _qualified(name))
+            element = Element(name, attrs, [],
                               Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1))
             stack[-1].append(element)
             if self.root is None and len(stack) == 1:

@@ -87,9 +87,12 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
         if element is not None:
             tag = element.tag
             attrs = element.attrs
-            if attrs:
+            if len(attrs) == 1:   # the most common case, without sorting
+                for name, value in attrs.items():
+                    start = f'{level}<{tag} {name}="{escape(value)}"'
+            elif attrs:
                 start = level + "<" + tag + "".join(
-                    f' {name}="{escape(attrs[name])}"' for name in sorted(attrs))
+                    [f' {name}="{escape(attrs[name])}"' for name in sorted(attrs)])
             else:
                 start = f"{level}<{tag}"
             append(start)
