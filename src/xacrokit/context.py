@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 import stat
+from _weakref import proxy
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable, Mapping
@@ -116,7 +117,9 @@ class Context:
         self.real_paths: dict[str, str] = {}   # include name -> real path (cycle checks)
         self.plans: dict[str, Any] = {}   # text -> how to evaluate it (interpolate.eval_text)
         self.max_collection = options.max_collection
-        self.globals = build_globals(self)
+        # a weak proxy: the globals' functions referring back to the context would make a
+        # reference cycle, so a finished run's tree would wait for the cyclic collector
+        self.globals = build_globals(proxy(self))
         limits = Limits(options.max_int_bits, options.max_string_length, options.max_collection,
                         options.max_work)
         self.policy = Policy(limits, (Scope, Namespace, YamlDict, YamlList),
@@ -255,7 +258,8 @@ class Context:
 
     def _yaml(self) -> type:
         if self._yaml_loader is None:
-            self._yaml_loader = yamlio.make_loader(self._evaluate_unit)
+            this = proxy(self)   # the loader class is kept here: no cycle through it
+            self._yaml_loader = yamlio.make_loader(lambda text: this._evaluate_unit(text))
         return self._yaml_loader
 
     def _evaluate_unit(self, text: str) -> Any:

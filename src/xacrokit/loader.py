@@ -51,6 +51,8 @@ def parse_source(source: SourceFile, stack: Frame | None = None) -> Document:
         parser.Parse(source.text, True)
     except expat.ExpatError as exc:
         _fail_xml(source, exc, stack)
+    finally:
+        builder.release()
     if builder.root is None:
         fail("XML parsing error: no element found", Pos(source, 1, 1), stack=stack)
     doctype = builder.doctype
@@ -192,8 +194,20 @@ class _Builder:
         parser.EndDoctypeDeclHandler = end_doctype
         parser.ExternalEntityRefHandler = external_entity
 
+    def release(self) -> None:
+        """Drop the handlers: they refer to the parser (a reference cycle, holding the tree and
+        expat's buffers until the cyclic collector runs, and it is paused while we expand)."""
+        for handler in _HANDLERS:
+            setattr(self.parser, handler, None)
+
     def _here(self) -> Pos:
         return Pos(self.source, self.parser.CurrentLineNumber, self.parser.CurrentColumnNumber + 1)
+
+
+_HANDLERS = ("StartElementHandler", "EndElementHandler", "StartNamespaceDeclHandler",
+             "CharacterDataHandler", "CommentHandler", "ProcessingInstructionHandler",
+             "StartCdataSectionHandler", "EndCdataSectionHandler", "StartDoctypeDeclHandler",
+             "EndDoctypeDeclHandler", "ExternalEntityRefHandler")
 
 
 def _root_in_first_buffer(source: SourceFile, root: Element) -> bool:

@@ -62,7 +62,11 @@ def tokenize(text: str, sep: str = ",; ", skip_empty: bool = True) -> list[str]:
 
 
 def build_globals(host: Host) -> dict[str, Any]:
-    """A fresh dict of global symbols bound to one processing context."""
+    """A fresh dict of global symbols bound to one processing context.
+
+    The functions reach the context only through `host` (the context passes a weak proxy of
+    itself, so that it and everything it holds are freed as soon as the run's result is).
+    """
     symbols: dict[str, Any] = {}
 
     def deprecated(func: Callable[..., Any], name: str, ns: str) -> Callable[..., Any]:
@@ -112,8 +116,14 @@ def build_globals(host: Host) -> dict[str, Any]:
     def arg(name: str) -> str:
         return host.arg_value(name)
 
+    def load_yaml(filename: Any) -> Any:
+        return host.load_yaml(filename)
+
+    def abs_filename(spec: Any) -> str:
+        return host.abs_filename(spec)
+
     xacro = Namespace(
-        load_yaml=trusted(host.load_yaml), abs_filename=trusted(host.abs_filename), dotify=YamlDict,
+        load_yaml=trusted(load_yaml), abs_filename=trusted(abs_filename), dotify=YamlDict,
         arg=trusted(arg), message=message_function("message", False),
         warning=message_function("warning", True), error=message_function("error", True),
         print_location=trusted(print_location), fatal=trusted(fatal), tokenize=trusted(tokenize))

@@ -274,3 +274,26 @@ def test_record_via_options_object(files: Path) -> None:
 
 def test_without_record_nothing_is_recorded(files: Path) -> None:
     assert expand_file(str(files / "robot.xacro")).context.options.record is None
+
+
+# -- memory: a finished run is freed by reference counting -----------------------------------------
+
+def test_a_dropped_result_leaves_no_reference_cycles(files: Path) -> None:
+    """Nothing of a run (trees, parsers, the context) waits for the cyclic collector, which is
+    paused while expanding: repeated runs in one process would pile up their documents."""
+    import gc
+    process_file(files / "robot.xacro")   # first-use imports and memos out of the way
+    gc.collect()
+    gc.disable()
+    gc.set_debug(gc.DEBUG_SAVEALL)
+    try:
+        result = expand_file(files / "robot.xacro")
+        assert result.text
+        del result
+        gc.collect()
+        kinds = {type(o).__name__ for o in gc.garbage}
+    finally:
+        gc.set_debug(0)
+        gc.garbage.clear()
+        gc.enable()
+    assert not kinds & {"Element", "Text", "Document", "SourceFile", "Context", "Scope", "xmlparser"}
