@@ -57,13 +57,16 @@ class ExpressionError(Exception):
 class Compiled:
     """A checked, compiled expression: plain code, or a lambda taking the choke-point functions."""
 
-    __slots__ = ("source", "code", "guarded", "stores")
+    __slots__ = ("source", "code", "guarded", "stores", "name")
 
-    def __init__(self, source: str, code: types.CodeType, guarded: bool, stores: bool = False) -> None:
+    def __init__(self, source: str, code: types.CodeType | None, guarded: bool, stores: bool = False,
+                 name: str | None = None) -> None:
         self.source = source
         self.code = code
         self.guarded = guarded
         self.stores = stores   # uses `name := value`, which defines a property (as in xacro)
+        # a lone name (the most common expression) is looked up, not run: no code object
+        self.name = name
 
 
 @memoised(65536)
@@ -73,7 +76,7 @@ def compile_expression(source: str) -> Compiled:
     if (text.isidentifier() and text.isascii() and not text.startswith("_")
             and not keyword.iskeyword(text)):
         # a lone name, the most common expression: nothing to check or rewrite
-        return Compiled(text, compile(text, "<expression>", "eval"), False)
+        return Compiled(text, None, False, name=text)
     lead = len(source) - len(source.lstrip())
     try:
         tree = compile(text, "<expression>", "eval", ast.PyCF_ONLY_AST)

@@ -119,7 +119,13 @@ class Policy:
 
     def evaluate(self, compiled: Compiled, scope: dict) -> Any:
         if not compiled.guarded:
-            return eval(compiled.code, scope)
+            name = compiled.name
+            if name is None:
+                return eval(compiled.code, scope)
+            try:   # what eval does for a lone name: the scope's lookup, then (empty) builtins
+                return scope[name]
+            except KeyError:
+                raise NameError(f"name '{name}' is not defined", name=name) from None
         helpers = self.helpers
         if compiled.stores:
             def store(name: str, value: Any) -> Any:

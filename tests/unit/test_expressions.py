@@ -70,7 +70,9 @@ def run(source: str, **names: Any) -> tuple[Any, Recorder]:
     compiled = compile_expression(source)
     recorder = Recorder()
     scope: dict[str, Any] = {"__builtins__": {}, **names}
-    if compiled.guarded:
+    if compiled.name is not None:
+        value = scope[compiled.name]
+    elif compiled.guarded:
         value = types.FunctionType(compiled.code, scope)(*recorder.helpers())
     else:
         value = eval(compiled.code, scope)  # noqa: S307 - compiled by the sandbox compiler
@@ -112,6 +114,13 @@ def test_compiled_keeps_stripped_source() -> None:
     compiled = compile_expression("  1 - 2 \n")
     assert isinstance(compiled, Compiled)
     assert compiled.source == "1 - 2"
+
+
+def test_a_lone_name_is_a_lookup_without_code() -> None:
+    """The most common expression is not compiled at all (memory and time per expression)."""
+    compiled = compile_expression(" wheel_radius ")
+    assert (compiled.name, compiled.code, compiled.guarded) == ("wheel_radius", None, False)
+    assert compile_expression("True").name is None   # a constant, not a name
 
 
 def test_plain_expression_is_not_guarded() -> None:

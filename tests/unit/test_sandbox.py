@@ -181,3 +181,28 @@ def test_checked_math_keeps_every_name() -> None:
     names = checked_math()
     assert names["pi"] == pytest.approx(3.141592653589793)
     assert names["factorial"](5) == 120
+
+
+# -- lone names are looked up the way eval looks them up ----------------------------------------------
+
+def test_a_lone_name_reads_through_the_scope_lookup() -> None:
+    from xacrokit.expressions import compile_expression
+
+    class Recording(dict):
+        def __getitem__(self, key: str) -> object:
+            self.asked = key
+            return dict.__getitem__(self, key)
+
+    scope = Recording(width=2, __builtins__={})
+    assert Policy().evaluate(compile_expression("width"), scope) == 2
+    assert scope.asked == "width"
+
+
+def test_a_missing_lone_name_is_the_name_error_eval_gives() -> None:
+    from xacrokit.expressions import compile_expression
+    scope = {"__builtins__": {}}
+    with pytest.raises(NameError) as ours:
+        Policy().evaluate(compile_expression("missing"), scope)
+    with pytest.raises(NameError) as python:
+        eval(compile("missing", "<e>", "eval"), scope)  # noqa: S307 - the behaviour we mirror
+    assert (str(ours.value), ours.value.name) == (str(python.value), python.value.name)
