@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import unicodedata
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Iterable, NoReturn
@@ -135,6 +134,9 @@ def excerpt(pos: Pos | None) -> list[str]:
 
 
 def _width(char: str) -> int:
+    if char.isascii():
+        return 1
+    import unicodedata   # only for a message quoting non-ASCII text
     return 2 if unicodedata.east_asian_width(char) in ("W", "F") else 1
 
 

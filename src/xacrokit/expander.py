@@ -7,7 +7,6 @@ minidom lists in place, so no sibling list is ever re-scanned (the reference's q
 from __future__ import annotations
 
 import keyword
-import unicodedata
 import os
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
@@ -724,7 +723,10 @@ def is_valid_name(name: Any) -> bool:
     if not isinstance(name, str) or not name.isidentifier() or keyword.iskeyword(name):
         return False
     # Python reads identifiers NFKC-normalised: 'ﬁ' would name 'fi', which xacro refuses
-    return name.isascii() or unicodedata.normalize("NFKC", name) == name
+    if name.isascii():
+        return True
+    import unicodedata   # only for a non-ASCII name
+    return unicodedata.normalize("NFKC", name) == name
 
 
 def _param_hint(macro: Macro, attr: str) -> str:

@@ -7,7 +7,7 @@ reports the line and column of every element. External entities are never fetche
 
 from __future__ import annotations
 
-from xml.parsers import expat
+import pyexpat as expat   # xml.parsers.expat re-exports it; its packages cost start-up
 
 TYPE_CHECKING = False
 if TYPE_CHECKING:

@@ -165,7 +165,7 @@ def scan_packages(root: str, depth: int = MAX_SCAN_DEPTH) -> dict[str, str]:
 
 def package_name(folder: str) -> str | None:
     """The <name> declared in folder/package.xml (the folder name when it cannot be read)."""
-    from xml.parsers import expat   # only when a workspace is scanned
+    import pyexpat as expat   # only when a workspace is scanned (xml.parsers.expat re-exports it)
     path = os.path.join(folder, "package.xml")
     parser = expat.ParserCreate()
     state: dict[str, object] = {"depth": 0, "in_name": False, "name": []}
