@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    from typing import Any
+
 from .dom import Element
 from .source import Pos
 
@@ -44,118 +48,222 @@ def parse_params(text: str) -> tuple[list[str], dict[str, tuple[str | None, str 
     """Split a params attribute into names and {name: (forwarded name or None, default or None)}."""
     names: list[str] = []
     defaults: dict[str, tuple[str | None, str | None]] = {}
-    while text and not text.isspace():
-        name, spec, text = _next_param(text)
+    # the text still to read is text[start:end] (each parameter's match leaves the rest of its
+    # line); positions stay those of `text`, so the matcher's memo serves every parameter
+    start, end = 0, len(text)
+    memo: dict[Any, Any] = {}
+    while _skip_space(text, start, end) < end:
+        name, spec, start, end = _next_param(text, start, end, memo)
         names.append(name)
         if spec is not None:
             defaults[name] = spec
     return names, defaults
 
 
-def _next_param(text: str) -> tuple[str, tuple[str | None, str | None] | None, str]:
-    match = match_param_with_default(text)
+def _next_param(text: str, start: int, end: int, memo: dict[Any, Any]
+                ) -> tuple[str, tuple[str | None, str | None] | None, int, int]:
+    match = _match_param(text, start, end, memo)
     if match:
-        name, forward, default, rest = match
-        return name, (name if forward else None, default or None), rest
-    words = text.lstrip().split(None, 1)
-    return words[0], None, words[1] if len(words) > 1 else ""
+        name, forward, default, rest_start, rest_end = match
+        return name, (name if forward else None, default or None), rest_start, rest_end
+    # `text.lstrip().split(None, 1)`: the first word, then the rest after the spaces following it
+    i = _skip_space(text, start, end)
+    j = i
+    while j < end and not text[j].isspace():
+        j += 1
+    return text[i:j], None, _skip_space(text, j, end), end
 
 
 # One parameter with a default is, as a regular expression (xacro 2.1.1's rule):
 #   ^\s*([^\s:=]+?)\s*:?=\s*(\^\|?)?(DEFAULT)(?:\s+|$)(.*)
 #   DEFAULT = \$\{.*?\}|\$\(.*?\)|(?:'.*?'|".*?"|[^\s'"]+)+|
 # i.e. name, ':=' or '=', optional '^' or '^|', then a ${…} or $(…) or a run of quoted strings
-# and other non-space characters, then the rest (up to a newline). It is matched by hand,
-# trying the alternatives in the order a backtracking regex engine does, because importing
-# `re` is a noticeable part of a small run (tests/unit/test_macros.py checks it against the
-# expression itself).
+# and other non-space characters, then the rest (up to a newline). It is matched by hand, with
+# the answer a backtracking regex engine gives (tests/unit/test_macros.py checks it against the
+# expression itself), for two reasons: importing `re` is a noticeable part of a small run, and
+# the engine backtracks exponentially on a long run of characters that cannot end (a hostile
+# params="a:=xxxx…'" hangs it); here every position is looked at a bounded number of times.
 
 def match_param_with_default(text: str) -> tuple[str, str | None, str, str] | None:
     """(name, '^' or '^|' or None, default, rest) as the expression above matches, or None."""
-    end = len(text)
-    i = _skip_space(text, 0)
+    match = _match_param(text, 0, len(text), {})
+    if match is None:
+        return None
+    name, forward, default, rest_start, rest_end = match
+    return name, forward, default, text[rest_start:rest_end]
+
+
+def _match_param(text: str, start: int, end: int, memo: dict[Any, Any]
+                 ) -> tuple[str, str | None, str, int, int] | None:
+    """The expression above on text[start:end]: (name, forward, default, where the rest starts
+    and ends), or None. `end` is len(text) or the position of a newline."""
+    i = _skip_space(text, start, end)
     j = i
     while j < end and not (text[j].isspace() or text[j] in ":="):
         j += 1
     if j == i:
         return None
-    k = _skip_space(text, j)
-    if text.startswith(":=", k):
+    k = _skip_space(text, j, end)
+    if text.startswith(":=", k, end):
         after_equals = k + 2
-    elif text.startswith("=", k):
+    elif text.startswith("=", k, end):
         after_equals = k + 1
     else:
         return None
-    for p0 in range(_skip_space(text, after_equals), after_equals - 1, -1):   # \s* gives back
-        forwards = ["^|"] if text.startswith("^|", p0) else []
-        forwards += ["^", None] if text.startswith("^", p0) else [None]
+    for p0 in range(_skip_space(text, after_equals, end), after_equals - 1, -1):   # \s* gives back
+        forwards = ["^|"] if text.startswith("^|", p0, end) else []
+        forwards += ["^", None] if text.startswith("^", p0, end) else [None]
         for forward in forwards:
             p = p0 + len(forward or "")
-            stop = _default_end(text, p)
+            stop = _default_end(text, p, end, memo)
             if stop is not None:
-                return text[i:j], forward, text[p:stop], _rest(text, stop)
+                rest_start = _skip_space(text, stop, end)
+                newline = text.find("\n", rest_start, end)
+                return text[i:j], forward, text[p:stop], rest_start, end if newline < 0 else newline
     return None
 
 
-def _skip_space(text: str, at: int) -> int:
-    while at < len(text) and text[at].isspace():
+def _skip_space(text: str, at: int, end: int) -> int:
+    while at < end and text[at].isspace():
         at += 1
     return at
 
 
-def _may_end(text: str, at: int) -> bool:
+def _may_end(text: str, at: int, end: int) -> bool:
     r"""Whether `(?:\s+|$)` matches at `at`."""
-    return at == len(text) or text[at].isspace()
+    return at >= end or text[at].isspace()
 
 
-def _rest(text: str, at: int) -> str:
-    r"""`(?:\s+|$)(.*)` from `at`: the whitespace skipped, then the text up to a newline."""
-    start = _skip_space(text, at)
-    newline = text.find("\n", start)
-    return text[start:] if newline < 0 else text[start:newline]
+def _line_end(text: str, at: int, end: int) -> int:
+    """Where `.` stops matching: the next newline, or the end."""
+    newline = text.find("\n", at, end)
+    return end if newline < 0 else newline
 
 
-def _default_end(text: str, p: int) -> int | None:
+def _default_end(text: str, p: int, end: int, memo: dict[Any, Any]) -> int | None:
     """Where DEFAULT ends when the match can go on after it (the first such, in regex order)."""
     for opener, closer in (("${", "}"), ("$(", ")")):
-        if text.startswith(opener, p):
-            for stop in _lazy_closes(text, p + 2, closer):
-                if _may_end(text, stop):
-                    return stop
-    stop = _run_of_units(text, p, {})
+        if text.startswith(opener, p, end):
+            stop = _first_close(text, p + 2, end, closer, memo)
+            if stop is not None:
+                return stop
+    stop = _run_of_units(text, p, end, memo)
     if stop is not None:
         return stop
-    return p if _may_end(text, p) else None
+    return p if _may_end(text, p, end) else None
 
 
-def _lazy_closes(text: str, at: int, closer: str) -> list[int]:
-    """The ends of `.*?` + closer from `at`, shortest first (`.` does not match a newline)."""
-    ends = []
-    while at < len(text) and text[at] != "\n":
-        if text[at] == closer:
-            ends.append(at + 1)
-        at += 1
-    return ends
+def _first_close(text: str, at: int, end: int, closer: str, memo: dict[Any, Any]) -> int | None:
+    """`.*?` + closer from `at`, the nearest closer followed by `(?:\s+|$)`: the position after
+    it, or None. Each closer's answer is remembered, so a line full of closers that lead nowhere
+    is walked once, not once per opening."""
+    key = ("end", closer, at)
+    if key in memo:
+        return memo[key]
+    limit = _line_end(text, at, end)
+    seen = [key]
+    result = None
+    close = text.find(closer, at, limit)
+    while close >= 0:
+        known = ("end", closer, close)
+        if known in memo:
+            result = memo[known]
+            break
+        seen.append(known)
+        if _may_end(text, close + 1, end):
+            result = close + 1
+            break
+        close = text.find(closer, close + 1, limit)
+    for item in seen:
+        memo[item] = result
+    return result
 
 
-def _run_of_units(text: str, p: int, failed: dict[int, bool]) -> int | None:
-    r"""`(?:'.*?'|".*?"|[^\s'"]+)+` from `p`, greedy, with the regex engine's backtracking order;
-    `failed` remembers the positions from which no way on exists."""
-    if p in failed:
-        return None
-    candidates: list[int] = []
-    if p < len(text) and text[p] in "'\"":
-        candidates = _lazy_closes(text, p + 1, text[p])
-    else:
-        run = p
-        while run < len(text) and not (text[run].isspace() or text[run] in "'\""):
-            run += 1
-        candidates = list(range(run, p, -1))   # greedy: longest first
-    for stop in candidates:
-        further = _run_of_units(text, stop, failed)
+def _run_of_units(text: str, p: int, end: int, memo: dict[Any, Any]) -> int | None:
+    r"""`(?:'.*?'|".*?"|[^\s'"]+)+` from `p`: where the first way through that can end there
+    (in the regex engine's backtracking order) ends, or None.
+
+    The engine's depth-first search, with an explicit stack (one entry per unit on the way) and
+    two shortcuts that keep it linear, where the engine is exponential on a long run that cannot
+    end:
+    - a run of plain characters is only tried whole: a shorter one ends inside the run (not at
+      a space), and whatever follows it starts with the rest of the same run, ending where the
+      whole one ends;
+    - the answer from every position is remembered ("unit", position), and so is, for a quote,
+      the first closing quote from a position on that leads somewhere ("quote", char, position).
+    """
+    stack: list[list[Any]] = []   # [opening position, quote char or None, closers tried]
+    at = p
+    while True:
+        # descend: start a unit at `at`, or know what starting there gives
+        if ("unit", at) in memo:
+            result = memo[("unit", at)]
+        elif at < end and text[at] in "'\"":
+            quote = text[at]
+            if ("quote", quote, at + 1) in memo:
+                result = memo[("quote", quote, at + 1)]
+                memo[("unit", at)] = result
+            else:
+                close = text.find(quote, at + 1, _line_end(text, at + 1, end))
+                if close >= 0:
+                    stack.append([at, quote, [at + 1, close]])
+                    at = close + 1
+                    if at < end and not text[at].isspace():
+                        continue
+                    result = None   # nothing starts here: the unit's end decides (below)
+                else:
+                    result = None
+                    memo[("unit", at)] = None
+                    memo[("quote", quote, at + 1)] = None
+        else:
+            run = at
+            while run < end and not (text[run].isspace() or text[run] in "'\""):
+                run += 1
+            if run > at:
+                stack.append([at, None, None])
+                at = run
+                if at < end and not text[at].isspace():
+                    continue
+            else:
+                memo[("unit", at)] = None
+            result = None
+        # ascend: `result` is what more units from `at` give; the unit ending at `at` was the
+        # top entry's
+        while True:
+            if not stack:
+                return result
+            start, quote, tried = stack[-1]
+            outcome = result if result is not None else (at if _may_end(text, at, end) else None)
+            if quote is None or outcome is not None:
+                stack.pop()
+                memo[("unit", start)] = outcome
+                if quote is not None:
+                    for position in tried:
+                        memo[("quote", quote, position)] = outcome
+                result, at = outcome, start
+                continue
+            # this closing quote leads nowhere: the next one (lazy `.*?` going on)
+            close = text.find(quote, tried[-1] + 1, _line_end(text, tried[-1] + 1, end))
+            known = ("quote", quote, close) if close >= 0 else None
+            if close < 0 or known in memo:
+                stack.pop()
+                outcome = memo[known] if close >= 0 else None
+                memo[("unit", start)] = outcome
+                for position in tried + ([close] if close >= 0 else []):
+                    memo[("quote", quote, position)] = outcome
+                result, at = outcome, start
+                continue
+            tried.append(close)
+            at = close + 1
+            if at < end and not text[at].isspace():
+                break   # descend from after this closing quote
+            result = None
+
+
+def _after_unit(text: str, stop: int, end: int, memo: dict[Any, Any]) -> int | None:
+    """After a unit ending at `stop`: more units first (the `+` is greedy), else end here."""
+    if stop < end and not text[stop].isspace():
+        further = _run_of_units(text, stop, end, memo)
         if further is not None:
             return further
-        if _may_end(text, stop):
-            return stop
-    failed[p] = True
-    return None
+    return stop if _may_end(text, stop, end) else None

@@ -191,3 +191,36 @@ def test_param_matcher_equals_the_regular_expression(text: str) -> None:
 ])
 def test_param_matcher_equals_the_expression_on_edges(text: str) -> None:
     assert match_param_with_default(text) == spec_match(text)
+
+
+def spec_parse_params(text: str) -> tuple[list[str], dict[str, tuple[str | None, str | None]]]:
+    """parse_params as it reads with the regular expression: match, keep the rest, repeat."""
+    names: list[str] = []
+    defaults: dict[str, tuple[str | None, str | None]] = {}
+    while text and not text.isspace():
+        match = SPEC_PARAM.match(text)
+        if match:
+            name, forward, default, text = match.groups()
+            defaults[name] = (name if forward else None, default or None)
+        else:
+            words = text.lstrip().split(None, 1)
+            name, text = words[0], words[1] if len(words) > 1 else ""
+        names.append(name)
+    return names, defaults
+
+
+@settings(max_examples=5000, deadline=None)
+@given(st.text(alphabet="ab :=^|'\"${}()\n\t", max_size=28))
+def test_parse_params_equals_the_regular_expression_reading(text: str) -> None:
+    assert parse_params(text) == spec_parse_params(text)
+
+
+@pytest.mark.parametrize("text", [
+    "a:=" + "x" * 50000 + "'",          # a run that cannot end: the regex engine never returns
+    "a:=" + "'x'y" * 10000 + "'",       # runs of quotes whose last one is unmatched
+    "c:=${x}y " * 5000,                 # ${ closers that never end a default
+    "d:=\"x\"'y" * 8000,
+])
+def test_hostile_params_are_read_at_all(text: str) -> None:
+    names, _ = parse_params(text)   # returns (no timing here: the security suite bounds the time)
+    assert names and all(names)
