@@ -154,7 +154,7 @@ def _default_end(text: str, p: int, end: int, memo: dict[Any, Any]) -> int | Non
 
 
 def _first_close(text: str, at: int, end: int, closer: str, memo: dict[Any, Any]) -> int | None:
-    """`.*?` + closer from `at`, the nearest closer followed by `(?:\s+|$)`: the position after
+    r"""`.*?` + closer from `at`, the nearest closer followed by `(?:\s+|$)`: the position after
     it, or None. Each closer's answer is remembered, so a line full of closers that lead nowhere
     is walked once, not once per opening."""
     key = ("end", closer, at)
