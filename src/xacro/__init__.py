@@ -20,7 +20,7 @@ from xacrokit.dom import (CDATA, COMMENT, DOCTYPE, ELEMENT, MARKER, PI, TEXT, CD
 from xacrokit.errors import Diagnostic, XacroError
 from xacrokit.expander import Expander
 from xacrokit.packages import PackageResolver
-from xacrokit.serializer import SerializeError, escape
+from xacrokit.serializer import SerializeError, escape, serialize
 
 __all__ = ["XacroException", "main", "parse", "process", "process_doc", "process_file"]
 
@@ -90,10 +90,63 @@ class _Element(minidom.Element):
         writer.write(f"{indent}</{self.tagName}>{newl}")
 
 
+_CHILD_NODES = minidom.Document.__dict__["childNodes"]   # the slots the lazy document fills late
+_DOCTYPE = minidom.Document.__dict__["doctype"]
+
+
+class _LazyDocument(minidom.Document):
+    """process_file's result: a minidom document whose nodes are made only when the tree is
+    looked at. Until then toxml()/toprettyxml() write our own tree, the same text without
+    building a DOM (that took a fifth of PR2's time); anything else builds it first."""
+
+    def __init__(self, source: Document) -> None:
+        self._source: Document | None = source
+        super().__init__()
+
+    def _build(self) -> None:
+        source, self._source = self._source, None
+        if source is not None:
+            _to_minidom(source, self)
+
+    @property   # type: ignore[override]
+    def childNodes(self) -> Any:
+        if self._source is not None:
+            self._build()
+        return _CHILD_NODES.__get__(self)
+
+    @childNodes.setter
+    def childNodes(self, value: Any) -> None:
+        _CHILD_NODES.__set__(self, value)
+
+    @property   # type: ignore[override]
+    def doctype(self) -> Any:
+        if self._source is not None:
+            self._build()
+        return _DOCTYPE.__get__(self)
+
+    @doctype.setter
+    def doctype(self, value: Any) -> None:
+        _DOCTYPE.__set__(self, value)
+
+    def writexml(self, writer: Any, indent: str = "", addindent: str = "", newl: str = "",
+                 encoding: Any = None, standalone: Any = None) -> None:
+        if self._source is not None and not indent and encoding is None and standalone is None:
+            try:
+                text = serialize(self._source, addindent, newl)
+            except SerializeError:
+                pass   # minidom says what it cannot write, in its words
+            else:
+                writer.write(text)
+                return
+        super().writexml(writer, indent, addindent, newl, encoding, standalone)
+
+
 def _to_minidom(document: Document, target: minidom.Document | None = None) -> minidom.Document:
     doc = target or minidom.getDOMImplementation().createDocument(None, None, None)
     for node in document.children:
-        doc.appendChild(_convert(node, doc))
+        converted = doc.appendChild(_convert(node, doc))
+        if node.kind == DOCTYPE:
+            doc.doctype = converted   # as minidom's parser sets it (appendChild does not)
     return doc
 
 
@@ -210,7 +263,7 @@ def process_file(input_file_name: Any, **kwargs: Any) -> minidom.Document:
         result = expand_file(os.fspath(input_file_name), kwargs.get("mappings"),
                              root_dir=kwargs.get("root_dir"), on_warning=_print_diagnostic,
                              verbosity=kwargs.get("verbosity", 1))
-        return _to_minidom(result.document)
+        return _LazyDocument(result.document)
     except XacroError as err:
         raise XacroException.wrap(err) from None
 

@@ -192,6 +192,15 @@ BROKEN = {
 }
 
 # (file, mappings) pairs compared with the reference
+LAZY_FILES = {
+    "doctype.xacro": '<?xml version="1.0"?>\n<!DOCTYPE robot SYSTEM "robot.dtd">\n'
+                     '<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="d"><link name="a"/></robot>\n',
+    "cdata.xacro": '<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="c"><a><![CDATA[x < y]]></a>'
+                   '<?pi data?><!-- note --><b>t</b></robot>\n',
+    "dashes.xacro": '<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="c">'
+                    '<xacro:property name="d" value="--"/><!-- xacro:eval-comments --><!-- a${d}b --></robot>\n',
+}
+
 SMALL_CASES = {
     "macros": ("macros.xacro", None),
     "include": ("include_top.xacro", None),
@@ -205,7 +214,7 @@ SMALL_CASES = {
 @pytest.fixture(scope="module")
 def small(tmp_path_factory: pytest.TempPathFactory) -> Path:
     folder = tmp_path_factory.mktemp("compat")
-    for name, text in {**FILES, **BROKEN}.items():
+    for name, text in {**FILES, **BROKEN, **LAZY_FILES}.items():
         path = folder / name
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text, encoding="utf-8")
@@ -285,6 +294,55 @@ def test_writexml_into_stringio(small: Path) -> None:
     buffer = io.StringIO()
     doc.writexml(buffer)
     assert buffer.getvalue() == doc.toxml()
+
+
+# -- the returned document is built lazily ---------------------------------------------------------
+
+LAZY_RENDERINGS = {
+    "toxml": lambda d: d.toxml(), "pretty": lambda d: d.toprettyxml(indent="  "),
+    "pretty_default": lambda d: d.toprettyxml(), "pretty_crlf": lambda d: d.toprettyxml("    ", "\r\n"),
+    "pretty_no_newline": lambda d: d.toprettyxml(indent="x", newl=""),
+    "toxml_utf8": lambda d: d.toxml(encoding="utf-8"),
+    "writexml": lambda d: _written(d, "", "  ", "\n"), "writexml_indent": lambda d: _written(d, " ", "\t", "\n"),
+}
+
+
+def _written(doc: Any, indent: str, addindent: str, newl: str) -> str:
+    buffer = io.StringIO()
+    doc.writexml(buffer, indent, addindent, newl)
+    return buffer.getvalue()
+
+
+@pytest.mark.parametrize("rendering", LAZY_RENDERINGS)
+@pytest.mark.parametrize("case", [*SMALL_CASES, "doctype", "cdata"])
+def test_an_untouched_document_writes_what_its_dom_writes(small: Path, case: str, rendering: str) -> None:
+    """toxml()/toprettyxml() before the DOM is looked at write our tree directly: the same text
+    as the minidom nodes give once they are built (compared with the reference above)."""
+    file = SMALL_CASES[case][0] if case in SMALL_CASES else f"{case}.xacro"
+    with environment(small, clean_env()):
+        lazy, built = xacro.process_file(file), xacro.process_file(file)
+    assert built.childNodes   # builds the DOM
+    assert LAZY_RENDERINGS[rendering](lazy) == LAZY_RENDERINGS[rendering](built)
+
+
+def test_the_dom_is_built_when_it_is_looked_at(small: Path) -> None:
+    with environment(small, clean_env()):
+        doc = xacro.process_file("doctype.xacro")
+    assert doc.doctype is not None and doc.doctype.name == "robot"
+    root = doc.documentElement
+    root.setAttribute("name", "renamed")
+    assert 'name="renamed"' in doc.toprettyxml(indent="  ")   # written from the DOM now
+
+
+def test_an_unwritable_comment_fails_as_minidom_fails(small: Path) -> None:
+    with environment(small, clean_env()):
+        lazy, built = xacro.process_file("dashes.xacro"), xacro.process_file("dashes.xacro")
+    assert built.childNodes
+    with pytest.raises(ValueError) as ours:
+        lazy.toxml()
+    with pytest.raises(ValueError) as dom:
+        built.toxml()
+    assert str(ours.value) == str(dom.value)
 
 
 # -- process_doc, parse ---------------------------------------------------------------------------
