@@ -52,6 +52,16 @@ def ours_runner(path: str, mappings: dict[str, str]) -> Runner:
     return run
 
 
+def compat_runner(path: str, mappings: dict[str, str]) -> Runner:
+    """xacrokit through the reference's API (its `xacro` module): what a launch file calls."""
+    import xacro
+
+    def run() -> str:
+        return xacro.process_file(path, mappings=dict(mappings)).toprettyxml(indent="  ")
+
+    return run
+
+
 def floor_runner(path: str, mappings: dict[str, str]) -> Runner:
     """The floor: lxml parses every input file (top + deps) and serialises the expected output tree."""
     from lxml import etree
@@ -75,7 +85,7 @@ def floor_runner(path: str, mappings: dict[str, str]) -> Runner:
 
 
 RUNNERS: dict[str, Callable[[str, dict[str, str]], Runner]] = {
-    "ref": reference_runner, "ours": ours_runner, "floor": floor_runner,
+    "ref": reference_runner, "ours": ours_runner, "compat": compat_runner, "floor": floor_runner,
 }
 
 

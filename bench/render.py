@@ -135,9 +135,16 @@ def floor_text(rows: list[dict[str, Any]]) -> str:
         return ""
     floor, ours = pr2["floor"]["median"], pr2["ours"].get("median")
     over = f"{ours / floor:.1f}× the floor" if ours else "–"
-    return (f"Floor for {pr2['robot']}: lxml parses the {pr2['robot']} input files (top file + `deps`) and "
+    text = (f"Floor for {pr2['robot']}: lxml parses the {pr2['robot']} input files (top file + `deps`) and "
             f"serialises its output tree in **{fmt.fmt_time(floor)}** (median of "
             f"{len(pr2['floor']['samples'])}); xacrokit takes {fmt.fmt_time(ours)}: **{over}**.")
+    compat = pr2.get("compat") or {}
+    if compat.get("median"):
+        text += (f"\n\nThrough the reference's own API (`xacro.process_file(path).toprettyxml(indent='  ')`, "
+                 f"what a launch file calls; our `xacro` module): {fmt.fmt_time(compat['median'])}, "
+                 f"{fmt.ratio_cell(pr2['ref'], compat)} against the reference; output "
+                 f"{fmt.match_cell(pr2.get('compat_match'))}.")
+    return text
 
 
 def cli_table(rows: list[dict[str, Any]]) -> str:

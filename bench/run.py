@@ -106,7 +106,8 @@ def choose_clock(wanted: str) -> tuple[str, str]:
 
 def side_specs(with_floor: bool = False) -> list[SideSpec]:
     specs = [SideSpec("ref", REF_PY, "ref"), SideSpec("ours", OUR_PY, "ours")]
-    return specs + ([SideSpec("floor", OUR_PY, "floor")] if with_floor else [])
+    return specs + ([SideSpec("compat", OUR_PY, "compat"), SideSpec("floor", OUR_PY, "floor")]
+                    if with_floor else [])
 
 
 def side_record(side: Side) -> dict[str, Any]:
@@ -126,12 +127,15 @@ def robot_case(robot: Robot) -> Case:
 
 
 def bench_corpus(settings: Settings, robots: list[Robot]) -> list[dict[str, Any]]:
-    """In-process API vs API per robot (and the lxml floor for PR2); peak RSS of one fresh run."""
+    """In-process API vs API per robot (and, for PR2, the lxml floor and our `xacro` module's
+    API); peak RSS of one fresh run."""
     rows = []
     for robot in robots:
         sides = measure(robot_case(robot), side_specs(robot.id == "pr2"), settings.in_process, WORK)
         match = same_output(sides["ref"].out, sides["ours"].out)
         rows.append({"robot": robot.id, "match": match, **{k: side_record(s) for k, s in sides.items()}})
+        if "compat" in sides:
+            rows[-1]["compat_match"] = same_output(sides["ref"].out, sides["compat"].out)
         say(f"  in-process {robot.id:24} {fmt.side_cell(rows[-1]['ref'])} vs "
             f"{fmt.side_cell(rows[-1]['ours'])}  {fmt.ratio_cell(rows[-1]['ref'], rows[-1]['ours'])}"
             f"  {fmt.match_cell(match)}")

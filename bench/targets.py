@@ -153,6 +153,7 @@ def output_target(results: dict[str, Any]) -> Target:
     """Every comparison made in this run found identical output."""
     matches = [r["match"] for section in ("corpus", "cli") for r in results.get(section) or []]
     matches += [r["match"] for f in results.get("families", []) for r in f["rows"]]
+    matches += [r["compat_match"] for r in results.get("corpus") or [] if "compat_match" in r]
     known = [m for m in matches if m is not None]
     bad = known.count(False)
     return Target("outputs identical to the reference", "all", f"{len(known) - bad} of {len(known)} identical",
