@@ -256,6 +256,8 @@ class Policy:
             method = lambda *args, **kwargs: formatter.vformat(obj, args, kwargs)  # noqa: E731
         else:
             method = lambda mapping: formatter.vformat(obj, (), mapping)  # noqa: E731
+        method.__name__ = name
+        method.__qualname__ = f"str.{name}"   # what its text shows, not our internals
         return trusted(method)
 
     # -- calls ------------------------------------------------------------------------------
@@ -535,6 +537,9 @@ def trusted(func: Callable[..., Any]) -> Callable[..., Any]:
     if isinstance(func, types.MethodType):
         method = func
         func = lambda *args, **kwargs: method(*args, **kwargs)  # noqa: E731
+        func.__name__ = func.__qualname__ = method.__name__
+    if type(func) is types.FunctionType and "<locals>" in func.__qualname__:
+        func.__qualname__ = func.__name__   # str() of it must not show where we define it
     func.xacro_callable = True   # type: ignore[attr-defined]
     return func
 

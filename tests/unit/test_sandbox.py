@@ -206,3 +206,12 @@ def test_a_missing_lone_name_is_the_name_error_eval_gives() -> None:
     with pytest.raises(NameError) as python:
         eval(compile("missing", "<e>", "eval"), scope)  # noqa: S307 - the behaviour we mirror
     assert (str(ours.value), ours.value.name) == (str(python.value), python.value.name)
+
+
+@pytest.mark.parametrize("expression", ["python.str('x'.format)", "python.str(str.format_map)",
+                                        "python.str(python.range)", "python.str(xacro.load_yaml)",
+                                        "python.str(xacro.message)"])
+def test_our_functions_written_as_text_do_not_show_our_internals(expression: str) -> None:
+    text = process_string(f'<robot xmlns:xacro="http://www.ros.org/wiki/xacro"><a v="${{{expression}}}"/></robot>')
+    assert "&lt;function" in text   # as Python writes a function (escaped in the output)
+    assert "<locals>" not in text and "Policy" not in text and "build_globals" not in text
