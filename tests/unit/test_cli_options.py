@@ -65,3 +65,24 @@ def test_lint_flag_of_the_xacrokit_command(rest: list[str]) -> None:
 @pytest.mark.parametrize("rest", UNUSUAL, ids=lambda r: " ".join(r) or "<empty>")
 def test_unusual_command_lines_go_to_argparse(rest: list[str]) -> None:
     assert quick_options(rest) is None
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+WORDS = ["robot.xacro", "b.xacro", "-o", "out.urdf", "-q", "-v", "-i", "--inorder", "--deps",
+         "--verbosity", "2", "-3", "x", "--cache", "c", "--package", "p=d", "p", "--untrusted",
+         "--allow-dir", "--root-dir", "--max-work", "10", "--", "-", "--lint", "--inord", "-h", ""]
+
+
+@settings(max_examples=3000, deadline=None)
+@given(st.lists(st.sampled_from(WORDS), max_size=7))
+def test_any_command_line_the_quick_reader_takes_reads_as_argparse_reads_it(rest: list[str]) -> None:
+    import contextlib
+    import io
+    for allow_lint in (False, True):
+        quick = quick_options(rest, allow_lint)
+        if quick is None:
+            continue
+        with contextlib.redirect_stderr(io.StringIO()):
+            assert vars(quick) == argparse_reading(rest, allow_lint)
