@@ -90,14 +90,25 @@ class _Element(minidom.Element):
         writer.write(f"{indent}</{self.tagName}>{newl}")
 
 
-_CHILD_NODES = minidom.Document.__dict__["childNodes"]   # the slots the lazy document fills late
-_DOCTYPE = minidom.Document.__dict__["doctype"]
+def _built_first(slot: Any) -> Any:
+    """A property over one of minidom.Document's slots that builds a lazy document first."""
+    def read(self: _LazyDocument) -> Any:
+        if self._source is not None:
+            self._build()
+        return slot.__get__(self)
+
+    def write(self: _LazyDocument, value: Any) -> None:
+        slot.__set__(self, value)
+    return property(read, write)
 
 
 class _LazyDocument(minidom.Document):
     """process_file's result: a minidom document whose nodes are made only when the tree is
     looked at. Until then toxml()/toprettyxml() write our own tree, the same text without
     building a DOM (that took a fifth of PR2's time); anything else builds it first."""
+
+    childNodes = _built_first(minidom.Document.__dict__["childNodes"])
+    doctype = _built_first(minidom.Document.__dict__["doctype"])
 
     def __init__(self, source: Document) -> None:
         self._source: Document | None = source
@@ -107,26 +118,6 @@ class _LazyDocument(minidom.Document):
         source, self._source = self._source, None
         if source is not None:
             _to_minidom(source, self)
-
-    @property   # type: ignore[override]
-    def childNodes(self) -> Any:
-        if self._source is not None:
-            self._build()
-        return _CHILD_NODES.__get__(self)
-
-    @childNodes.setter
-    def childNodes(self, value: Any) -> None:
-        _CHILD_NODES.__set__(self, value)
-
-    @property   # type: ignore[override]
-    def doctype(self) -> Any:
-        if self._source is not None:
-            self._build()
-        return _DOCTYPE.__get__(self)
-
-    @doctype.setter
-    def doctype(self, value: Any) -> None:
-        _DOCTYPE.__set__(self, value)
 
     def writexml(self, writer: Any, indent: str = "", addindent: str = "", newl: str = "",
                  encoding: Any = None, standalone: Any = None) -> None:
