@@ -234,36 +234,21 @@ def _run_of_units(text: str, p: int, end: int, memo: dict[Any, Any]) -> int | No
                 return result
             start, quote, tried = stack[-1]
             outcome = result if result is not None else (at if _may_end(text, at, end) else None)
-            if quote is None or outcome is not None:
-                stack.pop()
-                memo[("unit", start)] = outcome
-                if quote is not None:
-                    for position in tried:
-                        memo[("quote", quote, position)] = outcome
-                result, at = outcome, start
-                continue
-            # this closing quote leads nowhere: the next one (lazy `.*?` going on)
-            close = text.find(quote, tried[-1] + 1, _line_end(text, tried[-1] + 1, end))
-            known = ("quote", quote, close) if close >= 0 else None
-            if close < 0 or known in memo:
-                stack.pop()
-                outcome = memo[known] if close >= 0 else None
-                memo[("unit", start)] = outcome
-                for position in tried + ([close] if close >= 0 else []):
+            if quote is not None and outcome is None:
+                # this closing quote leads nowhere: the next one (lazy `.*?` going on)
+                close = text.find(quote, tried[-1] + 1, _line_end(text, tried[-1] + 1, end))
+                if close >= 0:
+                    tried.append(close)
+                    if ("quote", quote, close) in memo:
+                        outcome = memo[("quote", quote, close)]
+                    else:
+                        at, result = close + 1, None
+                        if at < end and not text[at].isspace():
+                            break   # descend from after this closing quote
+                        continue
+            stack.pop()
+            memo[("unit", start)] = outcome
+            if quote is not None:
+                for position in tried:
                     memo[("quote", quote, position)] = outcome
-                result, at = outcome, start
-                continue
-            tried.append(close)
-            at = close + 1
-            if at < end and not text[at].isspace():
-                break   # descend from after this closing quote
-            result = None
-
-
-def _after_unit(text: str, stop: int, end: int, memo: dict[Any, Any]) -> int | None:
-    """After a unit ending at `stop`: more units first (the `+` is greedy), else end here."""
-    if stop < end and not text[stop].isspace():
-        further = _run_of_units(text, stop, end, memo)
-        if further is not None:
-            return further
-    return stop if _may_end(text, stop, end) else None
+            result, at = outcome, start
