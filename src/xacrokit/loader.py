@@ -182,32 +182,26 @@ class _Builder:
         def external_entity(context: str, base: str, system_id: str, public_id: str) -> int:
             return 1   # never fetch external entities (as minidom: silently skipped)
 
-        parser.StartElementHandler = start
-        parser.EndElementHandler = end
-        parser.StartNamespaceDeclHandler = namespace
-        parser.CharacterDataHandler = characters
-        parser.CommentHandler = comment
-        parser.ProcessingInstructionHandler = instruction
-        parser.StartCdataSectionHandler = start_cdata
-        parser.EndCdataSectionHandler = end_cdata
-        parser.StartDoctypeDeclHandler = start_doctype
-        parser.EndDoctypeDeclHandler = end_doctype
-        parser.ExternalEntityRefHandler = external_entity
+        self.handlers = {
+            "StartElementHandler": start, "EndElementHandler": end,
+            "StartNamespaceDeclHandler": namespace, "CharacterDataHandler": characters,
+            "CommentHandler": comment, "ProcessingInstructionHandler": instruction,
+            "StartCdataSectionHandler": start_cdata, "EndCdataSectionHandler": end_cdata,
+            "StartDoctypeDeclHandler": start_doctype, "EndDoctypeDeclHandler": end_doctype,
+            "ExternalEntityRefHandler": external_entity,
+        }
+        for handler, function in self.handlers.items():
+            setattr(parser, handler, function)
 
     def release(self) -> None:
         """Drop the handlers: they refer to the parser (a reference cycle, holding the tree and
         expat's buffers until the cyclic collector runs, and it is paused while we expand)."""
-        for handler in _HANDLERS:
+        for handler in self.handlers:
             setattr(self.parser, handler, None)
+        self.handlers.clear()
 
     def _here(self) -> Pos:
         return Pos(self.source, self.parser.CurrentLineNumber, self.parser.CurrentColumnNumber + 1)
-
-
-_HANDLERS = ("StartElementHandler", "EndElementHandler", "StartNamespaceDeclHandler",
-             "CharacterDataHandler", "CommentHandler", "ProcessingInstructionHandler",
-             "StartCdataSectionHandler", "EndCdataSectionHandler", "StartDoctypeDeclHandler",
-             "EndDoctypeDeclHandler", "ExternalEntityRefHandler")
 
 
 def _root_in_first_buffer(source: SourceFile, root: Element) -> bool:
