@@ -515,17 +515,9 @@ class Policy:
 
 
 def _numbers_in(text: str) -> list[int]:
-    """The runs of decimal digits in `text`, as numbers (what `re.findall(r"\\d+")` finds)."""
-    numbers: list[int] = []
-    start = None
-    for index, char in enumerate(text + " "):
-        if char.isdecimal():
-            if start is None:
-                start = index
-        elif start is not None:
-            numbers.append(int(text[start:index]))
-            start = None
-    return numbers
+    """The runs of decimal digits in `text`, as numbers (widths and precisions of a format)."""
+    import re   # only when an expression formats; `re` keeps the compiled pattern
+    return [int(n) for n in re.findall(r"\d+", text)]
 
 
 def _no_store(name: str, value: Any) -> Any:   # pragma: no cover - never reached
