@@ -241,12 +241,13 @@ class Context:
             fail(f"cannot read YAML file '{path}': {exc.strerror}",
                  hint="the path is taken relative to the file being processed")
         self.filestack.append(path)
-        import yaml   # imported on first use: most documents load no YAML
         try:
-            return yamlio.load(text, self._yaml(), self.options.max_collection)
+            return yamlio.load(text, self._yaml, self.options.max_collection, self._evaluate_unit)
         except ValueError as exc:
             fail(f"{exc} in '{path}'")
-        except yaml.YAMLError as exc:
+        except Exception as exc:
+            if not yamlio.is_yaml_error(exc):
+                raise
             mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
             from .source import SourceFile
             where = Pos(SourceFile(path, text), mark.line + 1, mark.column + 1) if mark else None

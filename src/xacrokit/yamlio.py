@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import math
+import sys
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable, Iterator
+
+from .yamlplain import NOT_PLAIN, read_plain
 
 
 # tag -> factor to the base unit (radians, metres)
@@ -91,20 +94,38 @@ def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
     return fast
 
 
-def load(text: str, loader: type, max_items: int) -> Any:
-    import yaml
-    try:
-        data = yaml.load(text, Loader=loader)
-    except yaml.YAMLError:
-        pure = getattr(loader, "pure", None)
-        if pure is None:
-            raise
-        data = yaml.load(text, Loader=pure)   # fails too, with the reference's message
+def load(text: str, loader: type | Callable[[], type], max_items: int,
+         evaluate_unit: Callable[[str], Any] | None = None) -> Any:
+    """The document's data, wrapped; refused when aliases expand it past `max_items`.
+
+    With `evaluate_unit` (the unit tags' callback), a plain block document is read without
+    PyYAML (yamlplain); `loader` (a loader class, or a function making one) reads the rest.
+    """
+    data = NOT_PLAIN if evaluate_unit is None else read_plain(text, UNIT_TAGS, evaluate_unit)
+    if data is NOT_PLAIN:
+        data = _load_with_pyyaml(text, loader if isinstance(loader, type) else loader())
     size = expanded_size(data, max_items)
     if size > max_items:
         raise ValueError(f"the YAML data expands to more than {max_items} items "
                          "(through aliases) (--max-collection)")
     return wrap(data)
+
+
+def _load_with_pyyaml(text: str, loader: type) -> Any:
+    import yaml
+    try:
+        return yaml.load(text, Loader=loader)
+    except yaml.YAMLError:
+        pure = getattr(loader, "pure", None)
+        if pure is None:
+            raise
+        return yaml.load(text, Loader=pure)   # fails too, with the reference's message
+
+
+def is_yaml_error(exc: BaseException) -> bool:
+    """Whether `exc` is PyYAML's (without importing PyYAML when it was never used)."""
+    yaml = sys.modules.get("yaml")
+    return yaml is not None and isinstance(exc, yaml.YAMLError)
 
 
 def expanded_size(data: Any, limit: int) -> int:

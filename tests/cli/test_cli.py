@@ -146,7 +146,8 @@ def run_script_reporting(script: Path, args: list[str], cwd: Path, report: str) 
 
 
 @pytest.mark.parametrize("args", [["good.xacro"], ["good.xacro", "-o", "out.urdf", "prefix:=q_"],
-                                  ["-q", "good.xacro", "--inorder"]])
+                                  ["-q", "good.xacro", "--inorder"],
+                                  ["proj/urdf/main.xacro"]])   # loads a (plain) YAML file
 def test_a_plain_run_imports_only_what_it_needs(project: Path, args: list[str]) -> None:
     result = run_script_reporting(XACRO, args, project,
                                   f"[m for m in {START_UP_FREE!r} if m in sys.modules]")

@@ -35,3 +35,18 @@ def test_robot_deps_match_reference(robot: Robot) -> None:
     assert reference.returncode == ours.returncode == 0
     # the reference prints a set in arbitrary order; we print it sorted
     assert ours.stdout == " ".join(sorted(set(reference.stdout.split())))
+
+
+@pytest.mark.parametrize("robot", ROBOTS, ids=[r.id for r in ROBOTS])
+def test_robot_yaml_configs_need_no_pyyaml(robot: Robot) -> None:
+    """Every YAML file a corpus robot loads is read by the quick plain-YAML reader (importing
+    PyYAML would cost more than the whole expansion)."""
+    from xacrokit.yamlio import UNIT_TAGS
+    from xacrokit.yamlplain import NOT_PLAIN, read_plain
+
+    deps = run_ours([*robot.argv(), "--deps"], robot.src, robot.env())
+    assert deps.returncode == 0, deps.stderr
+    for name in deps.stdout.split():
+        if name.endswith((".yaml", ".yml")):
+            text = (robot.src / name).read_text(encoding="utf-8")
+            assert read_plain(text, UNIT_TAGS, float) is not NOT_PLAIN, name
