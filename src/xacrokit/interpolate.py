@@ -28,8 +28,14 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     if type(plan) is tuple:   # a lone ${expr}: its value, typed
         return evaluate_compiled(plan[0], plan[1], scope, ctx)
     text_of = ctx.text
-    return _joined([part if type(part) is str else text_of(evaluate_compiled(part[0], part[1], scope, ctx))
-                    for part in plan], ctx)
+    pieces = []
+    for part in plan:
+        if type(part) is not str:
+            part = evaluate_compiled(part[0], part[1], scope, ctx)
+            if type(part) is not str:
+                part = text_of(part)
+        pieces.append(part)
+    return _joined(pieces, ctx)
 
 
 def _joined(pieces: list[str], ctx: Any) -> str:
@@ -132,8 +138,15 @@ def _eval_expression(token: Token, scope: Any, ctx: Any) -> Any:
 
 def evaluate_compiled(compiled: Any, token: Token, scope: Any, ctx: Any) -> Any:
     """Run a compiled expression; its failures become XacroErrors marked at `token`."""
+    name = compiled.name
     try:
+        if name is not None:   # a lone name: the scope's lookup, as eval does it (no code to run)
+            return scope[name]
         return ctx.policy.evaluate(compiled, scope)
+    except KeyError as exc:
+        if name is None:
+            raise _user_error(exc, token) from None
+        raise _name_error(NameError(f"name '{name}' is not defined", name=name), token, scope) from None
     except XacroError as err:
         _mark(err, token)
         if not any(note.startswith("when evaluating expression") for note in err.notes):
@@ -148,10 +161,14 @@ def evaluate_compiled(compiled: Any, token: Token, scope: Any, ctx: Any) -> Any:
     except MemoryError:
         raise _expression_error("expression ran out of memory", token) from None
     except Exception as exc:   # the user's expression raised: report it as theirs
-        message = str(exc)
-        if not message or isinstance(exc, KeyError):
-            message = f"{type(exc).__name__}: {message}" if message else type(exc).__name__
-        raise _expression_error(message, token, exc, getattr(exc, "hint", None)) from None
+        raise _user_error(exc, token) from None
+
+
+def _user_error(exc: Exception, token: Token) -> XacroError:
+    message = str(exc)
+    if not message or isinstance(exc, KeyError):
+        message = f"{type(exc).__name__}: {message}" if message else type(exc).__name__
+    return _expression_error(message, token, exc, getattr(exc, "hint", None))
 
 
 def _name_error(exc: NameError, token: Token, scope: Any) -> XacroError:

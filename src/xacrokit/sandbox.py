@@ -38,6 +38,8 @@ _KEY_CALLERS = frozenset(id(f) for f in (sorted, min, max))
 MAX_CALL_DEPTH = 1000       # lambdas calling lambdas: Python's own default recursion limit
 MAX_TEXT_NESTING = 1000     # str() of containers nested deeper is refused (its cost is quadratic)
 INT_TEXT_DIGITS = 4300      # Python's limit for writing an integer as text
+SHORT_TEXT = 24             # the longest str() of a float ('-2.2250738585072014e-308')
+_SHORT_INT = 10 ** 18       # integers below it in size have at most 19 digits and a sign
 _INTERNAL_TYPES = frozenset({types.MappingProxyType, types.CodeType, types.FrameType,
                              types.TracebackType, types.CellType, types.ModuleType})
 
@@ -142,8 +144,14 @@ class Policy:
 
     def text(self, value: Any) -> str:
         """`str(value)` for the output, refused before it is built when it would be too big."""
-        if type(value) is str:
+        kind = type(value)
+        if kind is str:
             return value
+        # the usual results, written at once: a float, a bool or a machine-sized integer
+        # has at most SHORT_TEXT characters, so only a tiny string limit can refuse one
+        if (kind is float or kind is bool or (kind is int and -_SHORT_INT < value < _SHORT_INT)) \
+                and self.limits.max_string >= SHORT_TEXT:
+            return str(value)
         self.check_text_size(value)
         try:
             return str(value)

@@ -215,3 +215,34 @@ def test_our_functions_written_as_text_do_not_show_our_internals(expression: str
     text = process_string(f'<robot xmlns:xacro="http://www.ros.org/wiki/xacro"><a v="${{{expression}}}"/></robot>')
     assert "&lt;function" in text   # as Python writes a function (escaped in the output)
     assert "<locals>" not in text and "Policy" not in text and "build_globals" not in text
+
+
+# -- writing values as text ----------------------------------------------------------------------
+
+@pytest.mark.parametrize("value, text", [
+    (0.1 + 0.2, "0.30000000000000004"), (-2.2250738585072014e-308, "-2.2250738585072014e-308"),
+    (True, "True"), (10 ** 18 - 1, "999999999999999999"), (-10 ** 18, "-" + "1" + "0" * 18),
+    (10 ** 40, "1" + "0" * 40), ([1, 2.5], "[1, 2.5]"), ("text", "text"),
+])
+def test_text_is_what_str_writes(value: object, text: str) -> None:
+    assert Policy(Limits()).text(value) == text
+
+
+@pytest.mark.parametrize("value", [0.5, 1 / 3, True, ["a" * 11]])
+def test_a_tiny_string_limit_refuses_even_short_values(value: object) -> None:
+    """Below the length of the longest float's text, floats and bools are refused as before
+    (their text is estimated, not measured), as is anything longer."""
+    with pytest.raises(SandboxError, match="max-string-length"):
+        Policy(Limits(max_string=10)).text(value)
+
+
+def test_under_a_tiny_limit_integers_are_measured_by_their_digits() -> None:
+    policy = Policy(Limits(max_string=10))
+    assert policy.text(123456789) == "123456789"
+    with pytest.raises(SandboxError, match="max-string-length"):
+        policy.text(10 ** 15)
+
+
+def test_an_integer_too_long_to_write_is_refused() -> None:
+    with pytest.raises(SandboxError, match="4300 digits"):
+        Policy(Limits()).text(10 ** 5000)
