@@ -473,7 +473,7 @@ class Expander:
                  node.pos, stack=ctx.frame, hint="a recursive macro probably never stops; "
                  "raise the limit with --max-macro-depth N if it really needs to go deeper")
         local_symbols = Scope(scoped_symbols, ctx)
-        local_macros = Scope(scoped_macros, ctx)
+        local_macros = Scope(scoped_macros, ctx) if macro.may_define else scoped_macros
         params = list(macro.params)
         for attr, value in node.attrs.items():
             if attr not in params:

@@ -6,13 +6,13 @@ TYPE_CHECKING = False
 if TYPE_CHECKING:
     from typing import Any
 
-from .dom import Element
+from .dom import ELEMENT, Element
 from .source import Pos
 
 class Macro:
     """A macro: its body element, parameter names in order and their (forward, default) specs."""
 
-    __slots__ = ("name", "body", "params", "defaults", "pos", "history")
+    __slots__ = ("name", "body", "params", "defaults", "pos", "history", "may_define")
 
     def __init__(self, name: str) -> None:
         self.name = name
@@ -21,12 +21,14 @@ class Macro:
         self.defaults: dict[str, tuple[str | None, str | None]] = {}
         self.pos: Pos | None = None
         self.history: list[str | None] = []   # file of each definition, for reports
+        self.may_define = True   # whether expanding the body can define macros (see define)
 
     def define(self, body: Element, params: str | None, file: str | None) -> None:
         self.body = body
         self.pos = body.pos
         self.history.append(file)
         self.params, self.defaults = parse_params(params or "")
+        self.may_define = may_define_macros(body)
 
     def signature(self) -> str:
         parts = []
@@ -42,6 +44,24 @@ class Macro:
 
     def __repr__(self) -> str:
         return f"Macro({self.name!r}, {self.signature()!r})"
+
+
+# the tags whose expansion can define a macro in the current macro scope: a definition, an
+# include, a block (a block property's source may hold definitions) and a computed tag name
+_DEFINING = frozenset(("xacro:macro", "xacro:include", "xacro:insert_block", "xacro:element"))
+
+
+def may_define_macros(body: Element) -> bool:
+    """Whether expanding `body` might define macros; a call of a macro whose body cannot
+    needs no macro scope of its own (an empty scope changes no lookup)."""
+    todo = [body]
+    while todo:
+        for child in todo.pop().children:
+            if child.kind == ELEMENT:
+                if child.tag in _DEFINING:
+                    return True
+                todo.append(child)
+    return False
 
 
 def parse_params(text: str) -> tuple[list[str], dict[str, tuple[str | None, str | None]]]:

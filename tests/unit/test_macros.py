@@ -224,3 +224,19 @@ def test_parse_params_equals_the_regular_expression_reading(text: str) -> None:
 def test_hostile_params_are_read_at_all(text: str) -> None:
     names, _ = parse_params(text)   # returns (no timing here: the security suite bounds the time)
     assert names and all(names)
+
+
+# -- whether a body can define macros ----------------------------------------------------------------
+
+@pytest.mark.parametrize("tag, defines", [
+    ("xacro:macro", True), ("xacro:include", True), ("xacro:insert_block", True),
+    ("xacro:element", True), ("xacro:if", False), ("xacro:property", False), ("xacro:call", False),
+    ("xacro:other_macro", False), ("link", False),
+])
+def test_a_body_may_define_macros_through_these_tags_at_any_depth(tag: str, defines: bool) -> None:
+    from xacrokit.macros import may_define_macros
+    deep = Element("xacro:macro", {}, [Element("link", {}, [Element("xacro:if", {}, [Element(tag)])])])
+    assert may_define_macros(deep) is defines
+    macro = Macro("m")
+    macro.define(deep, None, None)
+    assert macro.may_define is defines
