@@ -279,14 +279,18 @@ def literal(value: Any) -> Any:
         return value[1:-1]
     if "_" in value:
         return value
-    try:
-        return int(value)
-    except ValueError:
-        pass
-    try:
-        return float(value)
-    except ValueError:
-        pass
+    head = value[:1]
+    # a number starts with a digit, a sign, a dot or a space, or is inf/nan: names skip the two
+    # failing conversions (an exception each)
+    if not head.isalpha() or head in "iInN":
+        try:
+            return int(value)
+        except ValueError:
+            pass
+        try:
+            return float(value)
+        except ValueError:
+            pass
     if value == "true" or value == "True":
         return True
     if value == "false" or value == "False":

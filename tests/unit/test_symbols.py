@@ -7,6 +7,8 @@ import re
 from typing import Any
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from xacrokit.dom import Element
 from xacrokit.errors import XacroError
@@ -84,7 +86,41 @@ def test_literal_types_numbers_and_booleans(text: str, expected: Any) -> None:
     assert type(value) is type(expected)
 
 
-@pytest.mark.parametrize("text", ["1_000", "1_0.5", "TRUE", "yes", "0x10", " true", "", "abc", "1 2"])
+@pytest.mark.parametrize("text, expected", [
+    ("inf", math.inf), ("-Infinity", -math.inf), ("+5", 5), (".5", 0.5), ("\u0663", 3),
+    ("\t7", 7), ("1E-2", 0.01),
+])
+def test_literal_reads_every_spelling_python_reads(text: str, expected: Any) -> None:
+    value = literal(text)
+    assert value == expected and type(value) is type(expected)
+
+
+def _literal_by_definition(value: str) -> Any:
+    """xacro's rule spelled out plainly: quotes, '_', int, float, the four booleans."""
+    if len(value) >= 2 and value[0] == "'" and value[-1] == "'":
+        return value[1:-1]
+    if "_" in value:
+        return value
+    for convert in (int, float):
+        try:
+            return convert(value)
+        except ValueError:
+            pass
+    return {"true": True, "True": True, "false": False, "False": False}.get(value, value)
+
+
+@given(st.one_of(st.text(max_size=8),
+                 st.text(alphabet="0123456789+-.eEinfatyNIF _' \t\u0663", max_size=8)))
+def test_literal_is_its_definition(text: str) -> None:
+    """The shortcut for names (no failing conversions) changes no result."""
+    expected = _literal_by_definition(text)
+    value = literal(text)
+    assert type(value) is type(expected)
+    assert value == expected or (value != value and expected != expected)
+
+
+@pytest.mark.parametrize("text", ["1_000", "1_0.5", "TRUE", "yes", "0x10", " true", "", "abc", "1 2",
+                                  "infinite", "name", "\u00e9t\u00e9"])
 def test_literal_keeps_other_text(text: str) -> None:
     """Text with `_` (Python would read 1_000 as a number) and non-literals stay text."""
     assert literal(text) == text
