@@ -83,28 +83,31 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
     stack: list[tuple] = []
     element, level = root, indent
     size = 0
+    empty_end, open_end = "/>" + newl, ">" + newl
     while True:
         if element is not None:
             tag = element.tag
             attrs = element.attrs
             if len(attrs) == 1:   # the most common case, without sorting
                 for name, value in attrs.items():
-                    start = f'{level}<{tag} {name}="{escape(value)}"'
+                    if "&" in value or "<" in value or '"' in value or ">" in value:
+                        value = escape(value)
+                    start = f'{level}<{tag} {name}="{value}"'
             elif attrs:
                 start = level + "<" + tag + "".join(
                     [f' {name}="{escape(attrs[name])}"' for name in sorted(attrs)])
             else:
-                start = f"{level}<{tag}"
+                start = level + "<" + tag
             append(start)
             children = element.children
             if not children:
-                append(f"/>{newl}")
+                append(empty_end)
             elif len(children) == 1 and (children[0].kind == TEXT or children[0].kind == MARKER):
                 text = escape(children[0].data)
                 size += len(text)
                 append(f">{text}</{tag}>{newl}")
             else:
-                append(f">{newl}")
+                append(open_end)
                 stack.append((iter(children), level + addindent, f"{level}</{tag}>{newl}"))
             element = None
             if limit is not None:
