@@ -106,6 +106,12 @@ def test_attributes_sorted_and_escaped() -> None:
     assert body(element) == '<a A="up" a:c="&lt;&amp;&gt;" b="x&quot;y" z="1"/>\n'
 
 
+@pytest.mark.parametrize("value, written", [("a&b", "a&amp;b"), ("a<b", "a&lt;b"), ('a"b', "a&quot;b"),
+                                             ("a>b", "a&gt;b"), ("plain", "plain")])
+def test_a_single_attribute_is_escaped_too(value: str, written: str) -> None:
+    assert body(Element("a", {"v": value})) == f'<a v="{written}"/>\n'
+
+
 def test_attribute_newlines_kept() -> None:
     """Attribute values are written raw apart from the four escapes (minidom 3.11)."""
     assert body(Element("a", {"v": "1\n2\t3"})) == '<a v="1\n2\t3"/>\n'
