@@ -102,7 +102,7 @@ class Expander:
         if static is not False:
             return dict(static) if static else {}
         attrs: dict[str, str] = {}
-        plans = ctx.plans
+        plans = ctx.plan_tables[0]
         for name, value in node.attrs.items():
             if name.startswith(XACRO):
                 continue

@@ -10,6 +10,7 @@ from .errors import XacroError, did_you_mean
 from .expressions import ExpressionError, compile_expression
 from .sandbox import SandboxError
 from .lexer import ESCAPE, EXPR, EXTENSION, INVALID, TEXT, Token, lex
+from .memo import remember
 from .substitution import substitute
 
 
@@ -20,9 +21,9 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     """
     if "$" not in text:
         return text
-    plan = ctx.plans.get(text)
+    plan = ctx.plan_tables[0].get(text)
     if plan is None:
-        plan = ctx.plans[text] = _plan(text)
+        plan = _plan_of(text, ctx)
     if plan is _GENERAL:
         return _eval_tokens(text, scope, ctx)
     if type(plan) is tuple:   # a lone ${expr}: its value, typed
@@ -49,6 +50,17 @@ def _joined(pieces: list[str], ctx: Any) -> str:
 
 
 _GENERAL = object()   # a plan: evaluate token by token (nested $, $(...), invalid text)
+PLAN_GENERATION = 2048   # plans kept per generation (memo.remember): bounded memory
+
+
+def _plan_of(text: str, ctx: Any) -> Any:
+    """The plan of a text not in the recent plans: from the older ones, or made now."""
+    tables = ctx.plan_tables
+    plan = tables[1].get(text)
+    if plan is None:
+        plan = _plan(text)
+    remember(tables, text, plan, PLAN_GENERATION)
+    return plan
 
 
 def _plan(text: str) -> Any:

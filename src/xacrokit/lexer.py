@@ -38,7 +38,7 @@ class Token(tuple):
         return f"Token(kind={self[0]!r}, value={self[1]!r}, offset={self[2]!r})"
 
 
-@memoised(65536)
+@memoised(2048)
 def lex(text: str) -> tuple[Token, ...]:
     """Tokens of `text` (a pure function, so it is memoised).
 

@@ -77,7 +77,7 @@ def test_mixed_text_is_a_string(text: str, expected: str, scope: Scope, ctx: Con
 def test_text_without_dollar_is_returned_as_is(scope: Scope, ctx: Context) -> None:
     text = "plain {text} (here)"
     assert eval_text(text, scope, ctx) is text
-    assert text not in ctx.plans   # nothing to plan
+    assert text not in ctx.plan_tables[0]   # nothing to plan
 
 
 def test_extension_result_is_text(scope: Scope, ctx: Context) -> None:
@@ -270,18 +270,18 @@ def test_plan_kinds(scope: Scope, ctx: Context) -> None:
     eval_text("w=${width}!", scope, ctx)
     eval_text("${width}$(arg a)", scope, ctx)
     eval_text("${$(arg a)}", scope, ctx)
-    assert type(ctx.plans["${width}"]) is tuple
-    assert type(ctx.plans["w=${width}!"]) is list
-    assert ctx.plans["w=${width}!"][0] == "w=" and ctx.plans["w=${width}!"][2] == "!"
-    assert ctx.plans["${width}$(arg a)"] is _GENERAL
-    assert ctx.plans["${$(arg a)}"] is _GENERAL
+    assert type(ctx.plan_tables[0]["${width}"]) is tuple
+    assert type(ctx.plan_tables[0]["w=${width}!"]) is list
+    assert ctx.plan_tables[0]["w=${width}!"][0] == "w=" and ctx.plan_tables[0]["w=${width}!"][2] == "!"
+    assert ctx.plan_tables[0]["${width}$(arg a)"] is _GENERAL
+    assert ctx.plan_tables[0]["${$(arg a)}"] is _GENERAL
 
 
 def test_text_that_does_not_compile_keeps_failing(scope: Scope, ctx: Context) -> None:
     """A bad expression gets the general plan, so every evaluation reports the same error."""
     first = error("a ${1 2}", scope, ctx)
     second = error("a ${1 2}", scope, ctx)
-    assert ctx.plans["a ${1 2}"] is _GENERAL
+    assert ctx.plan_tables[0]["a ${1 2}"] is _GENERAL
     assert (first.message, first.span) == (second.message, second.span)
 
 
@@ -311,3 +311,15 @@ def test_side_effects_before_a_failure_happen_once(scope: Scope, ctx: Context) -
     scope.define("items", [1, 2, 3], lazy=False)
     error("${items.pop(0)} ${1/0}", scope, ctx)
     assert scope["items"] == [2, 3]
+
+
+def test_plans_are_kept_in_two_bounded_generations(scope: Scope, ctx: Context) -> None:
+    """A document with very many distinct texts does not hold a plan for each: old plans go and
+    are made again when needed, with the same results."""
+    from xacrokit.interpolate import PLAN_GENERATION
+    first = eval_text("w=${width}", scope, ctx)
+    for n in range(2 * PLAN_GENERATION + 1):
+        eval_text(f"${{width + {n}}}", scope, ctx)
+    assert "w=${width}" not in ctx.plan_tables[0] and "w=${width}" not in ctx.plan_tables[1]
+    assert sum(map(len, ctx.plan_tables)) <= 2 * PLAN_GENERATION
+    assert eval_text("w=${width}", scope, ctx) == first

@@ -1,0 +1,57 @@
+"""The two-generation memo: results are reused, recently used ones survive, memory is bounded."""
+
+from __future__ import annotations
+
+from xacrokit.memo import memoised, remember
+
+
+def counting(maxsize: int):
+    calls: list[int] = []
+
+    @memoised(maxsize)
+    def square(n: int) -> int:
+        calls.append(n)
+        return n * n
+
+    return square, calls
+
+
+def test_a_result_is_computed_once() -> None:
+    square, calls = counting(4)
+    assert [square(3), square(3), square(2), square(3)] == [9, 9, 4, 9]
+    assert calls == [3, 2]
+
+
+def test_at_most_two_generations_are_held() -> None:
+    """After many distinct keys the first ones are gone (computed again), the last ones kept."""
+    square, calls = counting(4)
+    for n in range(20):
+        square(n)
+    calls.clear()
+    square(19)   # in the recent generation
+    square(12)   # in the older one
+    assert calls == []
+    square(0)    # long gone
+    assert calls == [0]
+
+
+def test_a_result_used_from_the_older_generation_stays() -> None:
+    square, calls = counting(2)
+    square(1)
+    square(2)
+    square(3)          # {1, 2} becomes the older generation
+    square(1)          # found there, and moved to the recent one
+    square(4)
+    square(5)          # {3, 1} older now; 2 is gone
+    calls.clear()
+    square(1)
+    square(2)
+    assert calls == [2]
+
+
+def test_remember_turns_a_full_table_into_the_older() -> None:
+    tables: list[dict] = [{"a": 1, "b": 2}, {"old": 0}]
+    remember(tables, "c", 3, 2)
+    assert tables == [{"c": 3}, {"a": 1, "b": 2}]
+    remember(tables, "d", 4, 2)
+    assert tables == [{"c": 3, "d": 4}, {"a": 1, "b": 2}]
