@@ -110,6 +110,7 @@ class _Builder:
         pending_ns: list[tuple[str | None, str | None]] = []
         cdata = [False, False]   # inside a CDATA section, and whether it already has a node
         qualified: dict[str, str] = {}
+        spaces: dict[str, str] = {}
 
         def start(name: str, attributes: list[str]) -> None:
             attrs: dict[str, str] = {}
@@ -150,6 +151,8 @@ class _Builder:
                 last.data += data
                 last.pos = Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
             else:
+                if data.isspace():   # indentation: one string object per distinct run
+                    data = spaces.setdefault(data, data)
                 children.append(Text(data, Pos(source, parser.CurrentLineNumber,
                                                parser.CurrentColumnNumber + 1)))
 
