@@ -301,3 +301,13 @@ def test_internal_subset_kept_when_root_starts_early() -> None:
     """With the root element inside the first 16 KiB, the subset is recorded."""
     text = '<!DOCTYPE r [<!ENTITY e "v">]>\n<!--' + "x" * 1000 + "-->\n<r>&e;</r>\n"
     assert parse(text).children[0].internal_subset == '<!ENTITY e "v">'
+
+
+def test_equal_indentation_shares_one_string() -> None:
+    """Whitespace-only text nodes with the same text hold one string object (memory), and keep
+    their own positions."""
+    root = parse("<r>\n  <a/>\n  <b/>\n  <c>x\n  </c>\n</r>").root
+    spaces = [c for c in root.children if c.kind == TEXT]
+    assert [t.data for t in spaces] == ["\n  ", "\n  ", "\n  ", "\n"]
+    assert spaces[0].data is spaces[1].data is spaces[2].data
+    assert len({(t.pos.line, t.pos.col) for t in spaces}) == 4
