@@ -47,7 +47,8 @@ class Element:
 
 
 class Text:
-    """Character data; `pos` is where the text ends in its source file (expat reports it there)."""
+    """Character data; `pos` is where the text ends in its source file (expat reports it there),
+    None for whitespace-only source text (it is never evaluated, so no message points at it)."""
 
     __slots__ = ("data", "pos")
     kind = TEXT

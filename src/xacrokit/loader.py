@@ -150,9 +150,11 @@ class _Builder:
                 last = children[-1]
                 last.data += data
                 last.pos = Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
+            elif data.isspace():
+                # indentation: one string object per distinct run, and no position (only a
+                # text that is evaluated can fail; merging more text into it sets one)
+                children.append(Text(spaces.setdefault(data, data)))
             else:
-                if data.isspace():   # indentation: one string object per distinct run
-                    data = spaces.setdefault(data, data)
                 children.append(Text(data, Pos(source, parser.CurrentLineNumber,
                                                parser.CurrentColumnNumber + 1)))
 

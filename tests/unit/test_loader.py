@@ -303,11 +303,20 @@ def test_internal_subset_kept_when_root_starts_early() -> None:
     assert parse(text).children[0].internal_subset == '<!ENTITY e "v">'
 
 
-def test_equal_indentation_shares_one_string() -> None:
-    """Whitespace-only text nodes with the same text hold one string object (memory), and keep
-    their own positions."""
+def test_equal_indentation_shares_one_string_and_has_no_position() -> None:
+    """Whitespace-only text nodes with the same text hold one string object and no position
+    (memory: nothing ever points at them); other text keeps where it ends."""
     root = parse("<r>\n  <a/>\n  <b/>\n  <c>x\n  </c>\n</r>").root
     spaces = [c for c in root.children if c.kind == TEXT]
     assert [t.data for t in spaces] == ["\n  ", "\n  ", "\n  ", "\n"]
     assert spaces[0].data is spaces[1].data is spaces[2].data
-    assert len({(t.pos.line, t.pos.col) for t in spaces}) == 4
+    assert all(t.pos is None for t in spaces)
+    text = root.elements()[2].children[0]
+    assert text.data == "x\n  " and (text.pos.line, text.pos.col) == (5, 3)
+
+
+def test_text_merged_after_whitespace_gets_the_position_of_its_end() -> None:
+    """expat may hand one text in pieces (here around an entity); the merged node is placed
+    where the whole text ends, even when its first piece was only whitespace."""
+    text = parse("<r>  &amp;${x}</r>").root.children[0]
+    assert text.data == "  &${x}" and (text.pos.line, text.pos.col) == (1, 15)
