@@ -242,3 +242,14 @@ def test_corpus_yaml_files_read_as_pyyaml_reads_them() -> None:
             continue
         read += assert_agrees(text) is not NOT_PLAIN
     assert read > len(CORPUS_YAML) * 3 // 4   # the subset is worth having: most real files
+
+
+def test_an_alias_bomb_in_block_style_is_refused_on_the_quick_path_too() -> None:
+    """Aliases read by the quick reader are counted like PyYAML's (1 + 10 + 100 + 1000 + ...)."""
+    levels = ["l0: &l0\n" + "".join("  - 1\n" for _ in range(10))]
+    for n in range(1, 6):
+        levels.append(f"l{n}: &l{n}\n" + "".join(f"  - *l{n - 1}\n" for _ in range(10)))
+    text = "".join(levels)
+    assert quick(text) is not NOT_PLAIN
+    with pytest.raises(ValueError, match="more than 100000 items"):
+        load(text, make_loader(unit_value), 100_000, unit_value)
