@@ -69,7 +69,7 @@ class Compiled:
         self.name = name
 
 
-@memoised(2048)
+@memoised(32768, second_use=True)
 def compile_expression(source: str) -> Compiled:
     """Parse, check and compile one expression (pure, hence memoised)."""
     text = source.strip()

@@ -38,7 +38,7 @@ class Token(tuple):
         return f"Token(kind={self[0]!r}, value={self[1]!r}, offset={self[2]!r})"
 
 
-@memoised(2048)
+@memoised(32768, second_use=True)
 def lex(text: str) -> tuple[Token, ...]:
     """Tokens of `text` (a pure function, so it is memoised).
 

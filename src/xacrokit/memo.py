@@ -10,19 +10,23 @@ if TYPE_CHECKING:
 _MISSING = object()
 
 
-def memoised(maxsize: int) -> Callable[[Callable[[Any], T]], Callable[[Any], T]]:
+def memoised(maxsize: int, second_use: bool = False) -> Callable[[Callable[[Any], T]], Callable[[Any], T]]:
     """Remember results in two generations of up to `maxsize` each; exceptions are not remembered.
 
     A result found in the older generation moves to the recent one; when the recent one is
     full it becomes the older one and the oldest results go. What is used keeps its place,
-    and a document with very many distinct texts (a long chain of properties) holds at most
-    2 * maxsize compiled expressions at a time instead of all of them.
+    and memory stays bounded.
+
+    With `second_use`, a result is kept only when its key comes a second time (the keys seen
+    once are remembered, not their results): a document of many one-off expressions (a long
+    chain of properties) does not hold them all, and repeated ones are still made once.
 
     Only for pure functions: the table is shared by every caller in the process, so what it
     holds must not depend on who asks.
     """
     def wrap(function: Callable[[Any], T]) -> Callable[[Any], T]:
         tables: list[dict[Any, Any]] = [{}, {}]   # recent, older
+        seen: list[dict[Any, Any]] = [{}, {}]     # keys met once (with second_use)
 
         def lookup(key: Any) -> T:
             found = tables[0].get(key, _MISSING)
@@ -30,6 +34,9 @@ def memoised(maxsize: int) -> Callable[[Callable[[Any], T]], Callable[[Any], T]]
                 found = tables[1].get(key, _MISSING)
                 if found is _MISSING:
                     found = function(key)
+                    if second_use and key not in seen[0] and key not in seen[1]:
+                        remember(seen, key, None, maxsize)
+                        return found
                 remember(tables, key, found, maxsize)
             return found
 

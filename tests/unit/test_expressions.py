@@ -392,9 +392,12 @@ def test_parser_exhaustion_has_a_message() -> None:
 # -- memoisation -------------------------------------------------------------------------------------
 
 def test_compile_is_memoised() -> None:
-    """The same text gives the same Compiled object (it is a pure function of the text)."""
-    first = compile_expression("memo_probe + 1")
-    assert compile_expression("memo_probe + 1") is first
+    """From its second use on, the same text gives the same Compiled object (it is a pure
+    function of the text; one-off texts are not kept)."""
+    once = compile_expression("memo_probe + 1")
+    second = compile_expression("memo_probe + 1")
+    assert compile_expression("memo_probe + 1") is second
+    assert once.source == second.source and once.code is not second.code
 
 
 def test_memo_is_keyed_on_exact_text() -> None:

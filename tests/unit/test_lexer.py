@@ -113,11 +113,13 @@ def test_tokens_are_named_tuples() -> None:
 
 
 def test_memoised_returns_same_tuple_object() -> None:
-    """Lexing the same text twice gives the identical (cached, immutable) tuple."""
+    """From its second use on, lexing the same text gives the identical (cached, immutable)
+    tuple (texts met once are not kept)."""
     text = "memo ${x} $(arg y)"
-    first = lex(text)
-    assert isinstance(first, tuple)
-    assert lex(text) is first
+    once = lex(text)
+    second = lex(text)
+    assert isinstance(second, tuple) and once == second
+    assert lex(text) is second
 
 
 # -- the hand-written lexer against the regular expressions it stands for --------------------

@@ -5,10 +5,10 @@ from __future__ import annotations
 from xacrokit.memo import memoised, remember
 
 
-def counting(maxsize: int):
+def counting(maxsize: int, second_use: bool = False):
     calls: list[int] = []
 
-    @memoised(maxsize)
+    @memoised(maxsize, second_use)
     def square(n: int) -> int:
         calls.append(n)
         return n * n
@@ -55,3 +55,21 @@ def test_remember_turns_a_full_table_into_the_older() -> None:
     assert tables == [{"c": 3}, {"a": 1, "b": 2}]
     remember(tables, "d", 4, 2)
     assert tables == [{"c": 3, "d": 4}, {"a": 1, "b": 2}]
+
+
+def test_with_second_use_a_result_is_kept_from_its_second_use() -> None:
+    square, calls = counting(4, second_use=True)
+    assert [square(3), square(3), square(3), square(3)] == [9, 9, 9, 9]
+    assert calls == [3, 3]
+
+
+def test_with_second_use_one_off_keys_leave_no_results() -> None:
+    """A stream of distinct keys is computed once each and nothing is kept for them."""
+    square, calls = counting(4, second_use=True)
+    for n in range(20):
+        square(n)
+    assert calls == list(range(20))
+    calls.clear()
+    square(19)   # met once before: computed again, kept now
+    square(19)
+    assert calls == [19]
