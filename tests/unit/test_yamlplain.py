@@ -73,7 +73,7 @@ def assert_agrees(text: str) -> Any:
     "a: [1, 2.5, x, true, ~]\nb: []\nc: ['p', \"q\", r s]\n",
     "a: 1  # a comment\n# a line of comment\nb:   # nothing here\n  c: 2\n",
     "top:\n  mid:\n    low: 1\n  other: 2\nnext: 3\n",
-    "list:\n  - 1\n  - two\n  -\n    k: v\n  - - nested\n",
+    "list:\n  - 1\n  - two\n  -\n    k: v\n  -\n",
     "list:\n- a\n- b\nafter: 1\n",
     "- a: 1\n  b: 2\n- c: 3\n-   d: 4\n    e: 5\n",
     "1: one\n2.5: two\ntrue: three\nnull: four\n",
@@ -84,9 +84,7 @@ def assert_agrees(text: str) -> Any:
 ])
 def test_reads_what_pyyaml_reads(text: str) -> None:
     """Plain block documents are read, with PyYAML's values, types and key order."""
-    value = assert_agrees(text)
-    if text != "list:\n  - 1\n  - two\n  -\n    k: v\n  - - nested\n":
-        assert value is not NOT_PLAIN, text
+    assert assert_agrees(text) is not NOT_PLAIN, text
 
 
 @pytest.mark.parametrize("text", [
@@ -116,6 +114,7 @@ def test_reads_what_pyyaml_reads(text: str) -> None:
     "a: !degrees bad_expression\n",
     "a: @reserved\n",
     "a: - b\n",
+    "- - nested\n",
     "  indented: 1\n",
     "a: 1\n- b\n",
     "a:\n    b: 1\n  c: 2\n",
