@@ -96,36 +96,27 @@ def _dirname(host: Host, text: str, args: list[str]) -> str:
 
 _COMMANDS = {"arg": _arg, "env": _env, "optenv": _optenv, "find": _find, "dirname": _dirname}
 
-_OUT, _DOLLAR, _LP, _IN = range(4)
-
-
 def collect(text: str) -> list[str]:
-    """The contents of every `$(…)` in `text` (roslaunch's state machine; no escapes, no nesting)."""
-    buffer: list[str] = []
+    """The contents of every `$(…)` in `text` (roslaunch's state machine; no escapes, no nesting).
+
+    roslaunch reads character by character; only between a `$(` and the next `)` can anything
+    be wrong (a `$` or a `(` there), so the pieces are found with str.find instead.
+    """
     found: list[str] = []
-    state = _OUT
-    for char in text:
-        if char == "$":
-            if state == _OUT:
-                state = _DOLLAR
-            elif state != _DOLLAR:
-                fail(f'Dollar signs "$" cannot be inside of substitution args [{text}]')
-        elif char == "(":
-            if state == _DOLLAR:
-                state = _LP
-            elif state != _OUT:
-                fail(f'Invalid left parenthesis "(" in substitution args [{text}]')
-        elif char == ")":
-            if state == _IN:
-                found.append("".join(buffer))
-                buffer.clear()
-            state = _OUT
-        elif state == _DOLLAR:
-            state = _OUT
-        elif state == _LP:
-            state = _IN
-        if state == _IN:
-            buffer.append(char)
+    at = text.find("$(")
+    while at >= 0:
+        close = text.find(")", at + 2)
+        inner = text[at + 2:] if close < 0 else text[at + 2:close]
+        dollar, paren = inner.find("$"), inner.find("(")
+        if dollar >= 0 and (paren < 0 or dollar < paren):
+            fail(f'Dollar signs "$" cannot be inside of substitution args [{text}]')
+        if paren >= 0:
+            fail(f'Invalid left parenthesis "(" in substitution args [{text}]')
+        if close < 0:
+            break
+        if inner:
+            found.append(inner)
+        at = text.find("$(", close + 1)
     return found
 
 

@@ -6,6 +6,8 @@ import math
 from typing import Any
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from xacrokit.errors import XacroError
 from xacrokit.sandbox import Policy
@@ -92,6 +94,49 @@ def test_collect_errors(text: str, message: str) -> None:
     with pytest.raises(XacroError) as info:
         collect(text)
     assert info.value.message == f"{message} [{text}]"
+
+
+def _collect_by_characters(text: str) -> list[str] | str:
+    """roslaunch's state machine, one character at a time (the definition collect() follows);
+    an error is returned as its first words."""
+    out, dollar, lp, inside = range(4)
+    buffer: list[str] = []
+    found: list[str] = []
+    state = out
+    for char in text:
+        if char == "$":
+            if state == out:
+                state = dollar
+            elif state != dollar:
+                return "Dollar"
+        elif char == "(":
+            if state == dollar:
+                state = lp
+            elif state != out:
+                return "Invalid left parenthesis"
+        elif char == ")":
+            if state == inside:
+                found.append("".join(buffer))
+                buffer.clear()
+            state = out
+        elif state == dollar:
+            state = out
+        elif state == lp:
+            state = inside
+        if state == inside:
+            buffer.append(char)
+    return found
+
+
+@given(st.text(alphabet="$()a b", max_size=14))
+def test_collect_is_roslaunchs_state_machine(text: str) -> None:
+    expected = _collect_by_characters(text)
+    if isinstance(expected, str):
+        with pytest.raises(XacroError) as info:
+            collect(text)
+        assert info.value.message.startswith(expected)
+    else:
+        assert collect(text) == expected
 
 
 # -- auto_value() --------------------------------------------------------------------------
