@@ -110,7 +110,7 @@ class _Builder:
         pending_ns: list[tuple[str | None, str | None]] = []
         cdata = [False, False]   # inside a CDATA section, and whether it already has a node
         qualified: dict[str, str] = {}
-        spaces: dict[str, str] = {}
+        spaces: dict[str, Text] = {}   # indentation text -> its shared node
 
         def start(name: str, attributes: list[str]) -> None:
             attrs: dict[str, str] = {}
@@ -148,12 +148,19 @@ class _Builder:
                 cdata[1] = True
             elif children and children[-1].kind == TEXT:
                 last = children[-1]
-                last.data += data
-                last.pos = Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
+                here = Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
+                if last.pos is None:   # a shared indentation node is never changed in place
+                    children[-1] = Text(last.data + data, here)
+                else:
+                    last.data += data
+                    last.pos = here
             elif data.isspace():
-                # indentation: one string object per distinct run, and no position (only a
-                # text that is evaluated can fail; merging more text into it sets one)
-                children.append(Text(spaces.setdefault(data, data)))
+                # indentation: one node per distinct run of whitespace, shared, without a
+                # position (only a text that is evaluated can fail, and nothing changes it)
+                node = spaces.get(data)
+                if node is None:
+                    node = spaces[data] = Text(data)
+                children.append(node)
             else:
                 children.append(Text(data, Pos(source, parser.CurrentLineNumber,
                                                parser.CurrentColumnNumber + 1)))

@@ -303,13 +303,13 @@ def test_internal_subset_kept_when_root_starts_early() -> None:
     assert parse(text).children[0].internal_subset == '<!ENTITY e "v">'
 
 
-def test_equal_indentation_shares_one_string_and_has_no_position() -> None:
-    """Whitespace-only text nodes with the same text hold one string object and no position
-    (memory: nothing ever points at them); other text keeps where it ends."""
+def test_equal_indentation_shares_one_node_without_a_position() -> None:
+    """Whitespace-only text with the same text is one shared node with no position (memory:
+    nothing ever points at it or changes it); other text keeps where it ends."""
     root = parse("<r>\n  <a/>\n  <b/>\n  <c>x\n  </c>\n</r>").root
     spaces = [c for c in root.children if c.kind == TEXT]
     assert [t.data for t in spaces] == ["\n  ", "\n  ", "\n  ", "\n"]
-    assert spaces[0].data is spaces[1].data is spaces[2].data
+    assert spaces[0] is spaces[1] is spaces[2]   # one shared node per distinct run
     assert all(t.pos is None for t in spaces)
     text = root.elements()[2].children[0]
     assert text.data == "x\n  " and (text.pos.line, text.pos.col) == (5, 3)
@@ -320,3 +320,12 @@ def test_text_merged_after_whitespace_gets_the_position_of_its_end() -> None:
     where the whole text ends, even when its first piece was only whitespace."""
     text = parse("<r>  &amp;${x}</r>").root.children[0]
     assert text.data == "  &${x}" and (text.pos.line, text.pos.col) == (1, 15)
+
+
+def test_text_merged_into_shared_indentation_leaves_the_shared_node_alone() -> None:
+    """expat may hand a text in pieces; when the first piece was shared indentation, the
+    merged text is a node of its own and the other places keep their indentation."""
+    root = parse("<r>\n  <a/>\n  &amp;x<b/>\n  <c/></r>").root
+    texts = [c for c in root.children if c.kind == TEXT]
+    assert [t.data for t in texts] == ["\n  ", "\n  &x", "\n  "]
+    assert texts[0] is texts[2] and texts[1] is not texts[0]
