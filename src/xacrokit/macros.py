@@ -7,6 +7,7 @@ if TYPE_CHECKING:
     from typing import Any
 
 from .dom import ELEMENT, Element
+from .memo import memoised
 from .source import Pos
 
 class Macro:
@@ -64,8 +65,46 @@ def may_define_macros(body: Element) -> bool:
     return False
 
 
+@memoised(4096)
 def parse_params(text: str) -> tuple[list[str], dict[str, tuple[str | None, str | None]]]:
-    """Split a params attribute into names and {name: (forwarded name or None, default or None)}."""
+    """Split a params attribute into names and {name: (forwarded name or None, default or None)}.
+
+    A pure function of the text, so it is memoised: the result is shared, never change it.
+    """
+    plain = _plain_params(text)
+    return plain if plain is not None else _parse_params(text)
+
+
+_NOT_PLAIN = "\n'\"$^"   # characters that need the full rule (see below)
+
+
+def _plain_params(text: str) -> tuple[list[str], dict[str, tuple[str | None, str | None]]] | None:
+    """The common case, read word by word: one line of names and `name:=value`/`name=value`
+    with plain values (no quotes, ${}, $() or ^). None when the full rule is needed, also for
+    a word that ends with '=' or starts with ':' or '=' (those take the next word along)."""
+    for char in _NOT_PLAIN:
+        if char in text:
+            return None
+    names: list[str] = []
+    defaults: dict[str, tuple[str | None, str | None]] = {}
+    for word in text.split():
+        equals = word.find("=")
+        if equals < 0:
+            names.append(word)
+            continue
+        colon = word.find(":")
+        if word[0] in ":=" or word[-1] == "=":
+            return None
+        if 0 <= colon < equals and colon + 1 != equals:
+            names.append(word)   # 'a:b=1' is no `name:=`: the rule takes the whole word
+            continue
+        name = word[:colon] if colon + 1 == equals else word[:equals]
+        names.append(name)
+        defaults[name] = (None, word[equals + 1:])
+    return names, defaults
+
+
+def _parse_params(text: str) -> tuple[list[str], dict[str, tuple[str | None, str | None]]]:
     names: list[str] = []
     defaults: dict[str, tuple[str | None, str | None]] = {}
     # the text still to read is text[start:end] (each parameter's match leaves the rest of its

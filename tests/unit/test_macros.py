@@ -240,3 +240,20 @@ def test_a_body_may_define_macros_through_these_tags_at_any_depth(tag: str, defi
     macro = Macro("m")
     macro.define(deep, None, None)
     assert macro.may_define is defines
+
+
+@settings(max_examples=3000, deadline=None)
+@given(st.text(alphabet="ab1*:=.- \t\n'$^", max_size=16))
+def test_plain_params_are_read_as_the_full_rule_reads_them(text: str) -> None:
+    """The word-by-word reading of plain params texts gives exactly the full rule's result."""
+    from xacrokit.macros import _parse_params, _plain_params
+    plain = _plain_params(text)
+    if plain is not None:
+        assert plain == _parse_params(text)
+    assert parse_params(text) == _parse_params(text)
+
+
+@pytest.mark.parametrize("text", ["a b:=1 c=2 *origin", "x:=1.5 y:=a:b z=b=c", "a:b=1 q", "**body"])
+def test_plain_params_take_the_quick_way(text: str) -> None:
+    from xacrokit.macros import _plain_params
+    assert _plain_params(text) is not None
