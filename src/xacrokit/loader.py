@@ -118,16 +118,16 @@ class _Builder:
                 for prefix, uri in pending_ns:
                     attrs["xmlns:" + prefix if prefix else "xmlns"] = uri or ""
                 pending_ns.clear()
-            if attributes:
-                for i in range(0, len(attributes), 2):
-                    key = attributes[i]
-                    attrs[key if " " not in key else _qualified(key)] = attributes[i + 1]
+            if attributes:   # [name, value, name, value, ...]
+                values = iter(attributes)
+                for key in values:
+                    attrs[key if " " not in key else _qualified(key)] = next(values)
             if " " in name:   # expat's 'uri local prefix' (the same string object each time)
                 name = qualified.get(name) or qualified.setdefault(name, _qualified(name))
             element = Element(name, attrs, [],
                               Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1))
             stack[-1].append(element)
-            if self.root is None and len(stack) == 1:
+            if len(stack) == 1 and self.root is None:
                 self.root = element
             stack.append(element.children)
 
