@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import bisect
-
 
 class SourceFile:
     """One input file (or string): the path as the user gave it and its text, for excerpts."""
@@ -35,6 +33,7 @@ class SourceFile:
 
     def position(self, offset: int) -> tuple[int, int]:
         """1-based (line, column) of a character offset."""
+        import bisect   # only when a message needs a position: its import costs start-up
         starts = self._starts()
         index = bisect.bisect_right(starts, offset) - 1
         return index + 1, offset - starts[index] + 1
