@@ -19,7 +19,7 @@ from .locate import attribute_name_position, attribute_position, text_position
 from .macros import Macro
 from .source import Frame, Pos
 from .symbols import Scope, boolean, literal
-from .interpolate import evaluate_compiled
+from .interpolate import eval_text, evaluate_compiled
 
 XACRO = "xacro:"
 _SEQUENCES = (list, tuple)
@@ -113,12 +113,15 @@ class Expander:
                         result = evaluate_compiled(plan[0], plan[1], symbols, ctx)
                         if stand_in and type(result) in _SEQUENCES and not name.startswith("xmlns"):
                             result = ""
-                        value = ctx.text(result)
                     else:
-                        value = ctx.text(ctx.eval_text(value, symbols))
+                        result = eval_text(value, symbols, ctx)
+                    value = result if type(result) is str else ctx.text(result)
                 except XacroError as err:
                     raise self._locate(err, node, name)
-                ctx.count_output(len(value), node.pos)
+                # Context.count_output, inline: this runs for every evaluated attribute
+                ctx.output_chars += len(value)
+                if ctx.output_chars > ctx.options.max_output_bytes:
+                    ctx.count_output(0, node.pos)
             attrs[name] = value
         attrs.pop("xmlns:xacro", None)
         return attrs

@@ -297,3 +297,15 @@ def test_a_dropped_result_leaves_no_reference_cycles(files: Path) -> None:
         gc.garbage.clear()
         gc.enable()
     assert not kinds & {"Element", "Text", "Document", "SourceFile", "Context", "Scope", "xmlparser"}
+
+
+def test_evaluated_attributes_count_toward_the_output_limit_as_they_are_made() -> None:
+    """The expansion itself stops (before any text is written) at the element whose evaluated
+    attribute goes over the limit."""
+    text = ('<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+            '  <xacro:property name="big" value="${\'x\' * 300}"/>\n'
+            + '  <link name="${big}"/>\n' * 5 + '</robot>\n')
+    with pytest.raises(XacroError) as info:
+        expand_string(text, "r.xacro", max_output_bytes=1000)
+    assert info.value.message == "the output is larger than 1000 bytes (--max-output-bytes)"
+    assert (info.value.file, info.value.line) == ("r.xacro", 6)
