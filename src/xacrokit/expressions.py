@@ -42,6 +42,21 @@ GENERATOR_COST = 100
 _GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<", ast.Add: "+", ast.Mod: "%"}
 
 
+
+def _helper_arguments() -> ast.arguments:
+    """The guarded lambda's parameters, the helpers' names. Made once: compile() only reads an
+    AST, so every guarded expression shares this one (it is never changed)."""
+    params = []
+    for name in HELPERS:
+        param = ast.arg(arg=name)
+        param.lineno, param.col_offset, param.end_lineno, param.end_col_offset = 1, 0, 1, 0
+        params.append(param)
+    return ast.arguments(posonlyargs=[], args=params, kwonlyargs=[], kw_defaults=[], defaults=[])
+
+
+_HELPER_ARGUMENTS = _helper_arguments()
+
+
 class ExpressionError(Exception):
     """An expression that cannot be compiled: bad syntax or a construct the sandbox refuses."""
 
@@ -98,21 +113,17 @@ def compile_expression(source: str) -> Compiled:
         raise ExpressionError("invalid expression: it is nested too deeply") from None
     if not rewriter.guarded:
         return Compiled(text, compile(ast.Expression(body), "<expression>", "eval"), False)
-    params = [_located(ast.arg(arg=name), body) for name in HELPERS]
-    wrapper = ast.Expression(_located(ast.Lambda(
-        args=ast.arguments(posonlyargs=[], args=params, kwonlyargs=[], kw_defaults=[], defaults=[]),
-        body=body), body))
+    wrapper = ast.Expression(_located(ast.Lambda(args=_HELPER_ARGUMENTS, body=body), body))
     module = compile(wrapper, "<expression>", "eval")
     lambda_code = next(c for c in module.co_consts if isinstance(c, types.CodeType))
     return Compiled(text, lambda_code, True, rewriter.stores)
 
 
 def _located(node: Any, ref: ast.AST) -> Any:
-    """`node` with `ref`'s position (ast.fix_missing_locations' work, for one new node)."""
-    node.lineno = getattr(ref, "lineno", 1)
-    node.col_offset = getattr(ref, "col_offset", 0)
-    node.end_lineno = getattr(ref, "end_lineno", node.lineno)
-    node.end_col_offset = getattr(ref, "end_col_offset", node.col_offset)
+    """`node` with `ref`'s position (ast.fix_missing_locations' work, for one new node); `ref`
+    is always an expression node with a position (parsed, or located here)."""
+    node.lineno, node.col_offset = ref.lineno, ref.col_offset
+    node.end_lineno, node.end_col_offset = ref.end_lineno, ref.end_col_offset
     return node
 
 
