@@ -182,8 +182,13 @@ class _Rewriter:
                         ast.GeneratorExp: self.visit_GeneratorExp}
 
     def visit(self, node: Any) -> Any:
+        kind = type(node)
+        if kind is ast.Constant:   # a leaf: nothing below it to check or rewrite
+            return node
         _check_node(node)
-        special = self.special.get(type(node))
+        if kind is ast.Name and type(node.ctx) is ast.Load:   # a leaf too (its ctx is allowed)
+            return node
+        special = self.special.get(kind)
         if special is not None:
             return special(node)
         self.generic_visit(node)
