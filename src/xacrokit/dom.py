@@ -47,8 +47,12 @@ class Element:
 
 
 class Text:
-    """Character data; `pos` is where the text ends in its source file (expat reports it there),
-    None for whitespace-only source text (it is never evaluated, so no message points at it)."""
+    """Character data; `pos` is where the text ends in its source file (expat reports it there).
+
+    Whitespace-only source text has no position (it is never evaluated, so no message points
+    at it) and is one node shared by every place in its file with the same text: text nodes
+    are never changed once parsed (the expander makes new ones).
+    """
 
     __slots__ = ("data", "pos")
     kind = TEXT
