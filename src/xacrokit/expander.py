@@ -6,7 +6,6 @@ minidom lists in place, so no sibling list is ever re-scanned (the reference's q
 
 from __future__ import annotations
 
-import keyword
 import os
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
@@ -15,6 +14,7 @@ if TYPE_CHECKING:
 from .context import Context
 from .dom import COMMENT, ELEMENT, MARKER, TEXT, Comment, Document, Element, Text
 from .errors import XacroError, did_you_mean, fail
+from .expressions import KEYWORDS
 from .locate import attribute_name_position, attribute_position, text_position
 from .macros import Macro
 from .source import Frame, Pos
@@ -723,7 +723,7 @@ def _short_repr(value: Any) -> str:
 
 def is_valid_name(name: Any) -> bool:
     """A property name must be a plain Python identifier (not a keyword; as ast sees it)."""
-    if not isinstance(name, str) or not name.isidentifier() or keyword.iskeyword(name):
+    if not isinstance(name, str) or not name.isidentifier() or name in KEYWORDS:
         return False
     # Python reads identifiers NFKC-normalised: 'ﬁ' would name 'fi', which xacro refuses
     if name.isascii():

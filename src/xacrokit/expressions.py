@@ -12,7 +12,6 @@ from __future__ import annotations
 
 # The C module behind `ast`: the same node classes, without ast.py's start-up cost
 import _ast as ast
-import keyword
 import types
 
 from .memo import memoised
@@ -31,6 +30,14 @@ ALLOWED_NODES: frozenset[type] = frozenset({
     ast.LtE, ast.Gt, ast.GtE, ast.Is, ast.IsNot, ast.In, ast.NotIn, ast.comprehension,
     ast.arguments, ast.arg, ast.keyword, ast.NamedExpr,
 })
+
+# Python's keywords (keyword.kwlist of 3.11; a test checks them against the running Python's):
+# importing `keyword` is a noticeable part of a command's start-up
+KEYWORDS = frozenset((
+    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class",
+    "continue", "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if",
+    "import", "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try",
+    "while", "with", "yield"))
 
 # The names the rewritten code calls: the parameters of the lambda every guarded expression is
 # compiled into, in this order (sandbox.Policy passes its functions in the same order).
@@ -89,7 +96,7 @@ def compile_expression(source: str) -> Compiled:
     """Parse, check and compile one expression (pure, hence memoised)."""
     text = source.strip()
     if (text.isidentifier() and text.isascii() and not text.startswith("_")
-            and not keyword.iskeyword(text)):
+            and text not in KEYWORDS):
         # a lone name, the most common expression: nothing to check or rewrite
         return Compiled(text, None, False, name=text)
     lead = len(source) - len(source.lstrip())

@@ -129,7 +129,7 @@ def test_success_prints_the_document_and_nothing_else(project: Path, command: st
 # what a launch file's plain run must not import: each costs start-up time at every launch
 # (argparse and tempfile are for unusual command lines; re, string and functools for rare features)
 START_UP_FREE = ["argparse", "tempfile", "shutil", "re", "string", "functools", "collections",
-                 "typing", "threading", "yaml", "unicodedata", "xml", "bisect"]
+                 "typing", "threading", "yaml", "unicodedata", "xml", "bisect", "keyword"]
 
 
 def run_script_reporting(script: Path, args: list[str], cwd: Path, report: str) -> subprocess.CompletedProcess:

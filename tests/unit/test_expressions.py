@@ -418,3 +418,12 @@ def test_refusal_offsets_are_not_shifted_twice() -> None:
     """The lead-blank adjustment is applied per call, not accumulated on a shared error."""
     offsets = [refused("   a._q").offset for _ in range(3)]
     assert offsets == [7, 7, 7]
+
+
+def test_our_keyword_list_is_pythons() -> None:
+    """The lone-name shortcut and property names use our copy of the keyword list (importing
+    `keyword` costs start-up); it must be exactly the running Python's."""
+    import keyword
+
+    from xacrokit.expressions import KEYWORDS
+    assert KEYWORDS == frozenset(keyword.kwlist)
