@@ -8,7 +8,7 @@ if TYPE_CHECKING:
 
 from .errors import XacroError, did_you_mean
 from .expressions import ExpressionError, compile_expression
-from .sandbox import SandboxError
+from .sandbox import SandboxError, undefined_name
 from .lexer import ESCAPE, EXPR, EXTENSION, INVALID, TEXT, Token, lex
 from .memo import remember
 from .substitution import substitute
@@ -158,7 +158,7 @@ def evaluate_compiled(compiled: Any, token: Token, scope: Any, ctx: Any) -> Any:
     except KeyError as exc:
         if name is None:
             raise _user_error(exc, token) from None
-        raise _name_error(NameError(f"name '{name}' is not defined", name=name), token, scope) from None
+        raise _name_error(undefined_name(name), token, scope) from None
     except XacroError as err:
         _mark(err, token)
         if not any(note.startswith("when evaluating expression") for note in err.notes):

@@ -127,7 +127,7 @@ class Policy:
             try:   # what eval does for a lone name: the scope's lookup, then (empty) builtins
                 return scope[name]
             except KeyError:
-                raise NameError(f"name '{name}' is not defined", name=name) from None
+                raise undefined_name(name) from None
         helpers = self.helpers
         if compiled.stores:
             def store(name: str, value: Any) -> Any:
@@ -526,6 +526,11 @@ def _numbers_in(text: str) -> list[int]:
     """The runs of decimal digits in `text`, as numbers (widths and precisions of a format)."""
     import re   # only when an expression formats; `re` keeps the compiled pattern
     return [int(n) for n in re.findall(r"\d+", text)]
+
+
+def undefined_name(name: str) -> NameError:
+    """The NameError eval raises for a lone name no scope holds (Python's own wording)."""
+    return NameError(f"name '{name}' is not defined", name=name)
 
 
 def _no_store(name: str, value: Any) -> Any:   # pragma: no cover - never reached
