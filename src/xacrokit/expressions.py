@@ -49,7 +49,6 @@ GENERATOR_COST = 100
 _GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<", ast.Add: "+", ast.Mod: "%"}
 
 
-
 def _helper_arguments() -> ast.arguments:
     """The guarded lambda's parameters, the helpers' names. Made once: compile() only reads an
     AST, so every guarded expression shares this one (it is never changed)."""

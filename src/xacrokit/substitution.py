@@ -96,6 +96,7 @@ def _dirname(host: Host, text: str, args: list[str]) -> str:
 
 _COMMANDS = {"arg": _arg, "env": _env, "optenv": _optenv, "find": _find, "dirname": _dirname}
 
+
 def collect(text: str) -> list[str]:
     """The contents of every `$(…)` in `text` (roslaunch's state machine; no escapes, no nesting).
 
