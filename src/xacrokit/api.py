@@ -14,7 +14,7 @@ from .context import UNTRUSTED_LIMITS, Context, Options
 from .dom import Document
 from .errors import Diagnostic, InternalError, XacroError, fail
 from .expander import Expander
-from .loader import parse_source, read_source
+from .loader import parse_shared, read_source
 from .packages import PackageResolver
 from .serializer import SerializeError, banner, serialize
 from .source import SourceFile
@@ -131,7 +131,7 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
     ctx.filestack.append(name)
     try:
         def parse_and_expand() -> Document:
-            document = parse_source(source)
+            document = parse_shared(source)
             ctx.documents[opened or "<string>"] = document
             return Expander(ctx).expand_document(document)
         expanded = run_deep(parse_and_expand)

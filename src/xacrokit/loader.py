@@ -16,6 +16,7 @@ if TYPE_CHECKING:
 from .dom import (CDATA, TEXT, CData, Comment, Doctype, Document, Element,
                   ProcessingInstruction, Text)
 from .errors import fail
+from .memo import WeighedMemo
 from .source import Frame, Pos, SourceFile
 
 _FIRST_BUFFER = 16 * 1024   # minidom reads files in chunks of this many characters
@@ -63,7 +64,30 @@ def parse_source(source: SourceFile, stack: Frame | None = None) -> Document:
 
 def parse_file(path: str, display: str | None = None, stack: Frame | None = None,
                record: Any = None) -> Document:
-    return parse_source(read_source(path, display, record), stack)
+    return parse_shared(read_source(path, display, record), stack)
+
+
+# Trees of parsed files, shared by the expansions of this process (a memo of a pure function,
+# like the compiled expressions): the expander never changes a source tree, so a file read
+# again with the same name and text has the same tree. Files are still read every time, so a
+# changed file is parsed anew. The budget is in characters of source; a tree takes ~9 bytes
+# per character, so the two generations hold at most ~18 MB.
+PARSED_BUDGET = 1024 * 1024
+_parsed = WeighedMemo(PARSED_BUDGET)
+
+
+def parse_shared(source: SourceFile, stack: Frame | None = None) -> Document:
+    """parse_source, reusing the tree of an earlier parse of the same name and text.
+
+    Only for readers that never change the tree (the expander); a tree from parse_source
+    belongs to its caller alone.
+    """
+    key = (source.path, source.text)
+    document = _parsed.get(key)
+    if document is None:
+        document = parse_source(source, stack)
+        _parsed.put(key, document, len(source.text))
+    return document
 
 
 def _fail_xml(source: SourceFile, exc: expat.ExpatError, stack: Frame | None) -> None:

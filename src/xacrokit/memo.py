@@ -53,3 +53,40 @@ def remember(tables: list[dict[Any, Any]], key: Any, value: Any, maxsize: int) -
         tables[1] = tables[0]
         tables[0] = {}
     tables[0][key] = value
+
+
+class WeighedMemo:
+    """Two generations of results bounded by the total weight of what each holds (e.g. characters).
+
+    For results that differ widely in size, such as parsed files: the recent generation takes
+    results until their weights add up to `budget`, then becomes the older one. A result
+    heavier than a quarter of the budget is not kept at all.
+    """
+
+    __slots__ = ("tables", "weight", "budget")
+
+    def __init__(self, budget: int) -> None:
+        self.tables: list[dict[Any, Any]] = [{}, {}]   # recent, older
+        self.weight = 0                                # of the recent generation
+        self.budget = budget
+
+    def get(self, key: Any) -> Any:
+        """The result kept for `key`, or None; one found in the older generation moves up."""
+        found = self.tables[0].get(key)
+        if found is None:
+            found = self.tables[1].get(key)
+            if found is not None:
+                self.put(key, found[0], found[1])
+                return found[0]
+            return None
+        return found[0]
+
+    def put(self, key: Any, value: Any, weight: int) -> None:
+        if weight * 4 > self.budget:
+            return
+        if self.weight + weight > self.budget:
+            self.tables[1] = self.tables[0]
+            self.tables[0] = {}
+            self.weight = 0
+        self.tables[0][key] = (value, weight)
+        self.weight += weight

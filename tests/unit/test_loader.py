@@ -8,7 +8,7 @@ import pytest
 
 from xacrokit.dom import CDATA, COMMENT, DOCTYPE, ELEMENT, PI, TEXT, Document, Element
 from xacrokit.errors import XacroError
-from xacrokit.loader import XACRO_NS_HINT, parse_file, parse_source, read_source
+from xacrokit.loader import XACRO_NS_HINT, parse_file, parse_shared, parse_source, read_source
 from xacrokit.source import SourceFile
 
 XACRO_NS = "http://www.ros.org/wiki/xacro"
@@ -329,3 +329,63 @@ def test_text_merged_into_shared_indentation_leaves_the_shared_node_alone() -> N
     texts = [c for c in root.children if c.kind == TEXT]
     assert [t.data for t in texts] == ["\n  ", "\n  &x", "\n  "]
     assert texts[0] is texts[2] and texts[1] is not texts[0]
+
+
+# -- trees shared between expansions -------------------------------------------------------------
+
+def unique_text(tag: str) -> str:
+    """A document no other test parses (the shared trees live as long as the process)."""
+    import uuid
+    return f'<{tag} id="{uuid.uuid4().hex}"><c/></{tag}>'
+
+
+def test_the_same_name_and_text_give_the_same_tree() -> None:
+    text = unique_text("r")
+    first = parse_shared(SourceFile("robot.xacro", text))
+    again = parse_shared(SourceFile("robot.xacro", "".join(list(text))))   # equal, not identical
+    assert again is first
+
+
+def test_changed_text_is_parsed_again() -> None:
+    text = unique_text("r")
+    first = parse_shared(SourceFile("robot.xacro", text))
+    changed = parse_shared(SourceFile("robot.xacro", text.replace("<c/>", "<d/>")))
+    assert changed is not first
+    assert [e.tag for e in changed.root.elements()] == ["d"]
+    assert [e.tag for e in first.root.elements()] == ["c"]
+
+
+def test_another_name_gets_its_own_tree() -> None:
+    """Positions name the file as given, so the same text under another name is another tree."""
+    text = unique_text("r")
+    first = parse_shared(SourceFile("a.xacro", text))
+    other = parse_shared(SourceFile("b.xacro", text))
+    assert other is not first
+    assert other.root.pos.path == "b.xacro" and first.root.pos.path == "a.xacro"
+
+
+def test_a_file_that_failed_to_parse_is_parsed_again() -> None:
+    """Errors are not remembered: the second attempt fails the same way, with its own stack."""
+    from xacrokit.source import Frame, Pos
+    bad = SourceFile("part.xacro", unique_text("a")[:-4])
+    with pytest.raises(XacroError):
+        parse_shared(bad)
+    frame = Frame("include", "part.xacro", Pos(SourceFile("main.xacro", "<r/>"), 1, 1), None, None)
+    with pytest.raises(XacroError) as info:
+        parse_shared(bad, frame)
+    assert info.value.frame is frame
+
+
+def test_parse_file_shares_trees_and_reads_the_file_every_time(tmp_path: Path) -> None:
+    path = tmp_path / "robot.xacro"
+    path.write_text(unique_text("r"))
+    first = parse_file(str(path))
+    assert parse_file(str(path)) is first
+    path.write_text(unique_text("r"))
+    assert parse_file(str(path)) is not first
+
+
+def test_parse_source_always_makes_a_new_tree() -> None:
+    """A tree from parse_source belongs to its caller alone, who may change it."""
+    source = SourceFile("robot.xacro", unique_text("r"))
+    assert parse_source(source) is not parse_source(source)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from xacrokit.memo import memoised, remember
+from xacrokit.memo import WeighedMemo, memoised, remember
 
 
 def counting(maxsize: int, second_use: bool = False):
@@ -73,3 +73,44 @@ def test_with_second_use_one_off_keys_leave_no_results() -> None:
     square(19)   # met once before: computed again, kept now
     square(19)
     assert calls == [19]
+
+
+def test_weighed_memo_returns_what_it_was_given() -> None:
+    table = WeighedMemo(100)
+    table.put("a", "tree a", 10)
+    assert table.get("a") == "tree a"
+    assert table.get("b") is None
+
+
+def test_weighed_memo_turns_a_full_generation_into_the_older_one() -> None:
+    """Weights add up to the budget; then the recent generation becomes the older one."""
+    table = WeighedMemo(100)
+    for key in "abcd":
+        table.put(key, key.upper(), 25)   # exactly fills the recent generation
+    table.put("e", "E", 25)               # the first four are now the older generation
+    assert [table.get(k) for k in "abcde"] == ["A", "B", "C", "D", "E"]
+    for key in "fghijk":
+        table.put(key, key.upper(), 25)
+    # a, b, c, d and e moved up when read; later puts pushed everything but the newest out
+    assert table.get("a") is None
+    assert table.get("k") == "K"
+
+
+def test_weighed_memo_keeps_a_result_read_from_the_older_generation() -> None:
+    table = WeighedMemo(100)
+    for key in ("old", "x", "p", "q"):
+        table.put(key, key, 25)
+    table.put("y", "y", 25)        # old, x, p and q are the older generation
+    assert table.get("old") == "old"   # moves to the recent one (y, old)
+    for key in ("r", "s", "t"):
+        table.put(key, key, 25)    # (y, old) is full at r: it becomes the older generation
+    assert table.get("old") == "old"
+    assert table.get("x") is None
+
+
+def test_weighed_memo_does_not_keep_a_result_heavier_than_a_quarter_of_the_budget() -> None:
+    table = WeighedMemo(100)
+    table.put("small", 1, 25)
+    table.put("big", 2, 26)
+    assert table.get("big") is None
+    assert table.get("small") == 1
