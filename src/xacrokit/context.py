@@ -115,8 +115,6 @@ class Context:
         self.diagnostic_chars = 0
         self.empty_builtins: dict[str, Any] = {}   # every scope's __builtins__ (one per run)
         self.real_paths: dict[str, str] = {}   # include name -> real path (cycle checks)
-        # text -> how to evaluate it (interpolate.eval_text), in two generations (memo.remember)
-        self.plan_tables: list[dict[str, Any]] = [{}, {}]
         self.max_collection = options.max_collection
         # a weak proxy: the globals' functions referring back to the context would make a
         # reference cycle, so a finished run's tree would wait for the cyclic collector

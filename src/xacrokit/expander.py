@@ -19,7 +19,7 @@ from .locate import attribute_name_position, attribute_position, text_position
 from .macros import Macro
 from .source import Frame, Pos
 from .symbols import Scope, boolean, literal
-from .interpolate import eval_text, evaluate_compiled
+from .interpolate import RECENT_PLANS, eval_text, evaluate_compiled
 
 XACRO = "xacro:"
 _SEQUENCES = (list, tuple)
@@ -102,7 +102,7 @@ class Expander:
         if static is not False:
             return dict(static) if static else {}
         attrs: dict[str, str] = {}
-        plans = ctx.plan_tables[0]
+        plans = RECENT_PLANS[0]
         for name, value in node.attrs.items():
             if name.startswith(XACRO):
                 continue

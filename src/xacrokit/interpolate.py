@@ -10,7 +10,7 @@ from .errors import XacroError, did_you_mean
 from .expressions import ExpressionError, compile_expression
 from .sandbox import SandboxError, undefined_name
 from .lexer import ESCAPE, EXPR, EXTENSION, INVALID, TEXT, Token, lex
-from .memo import remember
+from .memo import memoised
 from .substitution import substitute
 
 
@@ -21,9 +21,9 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     """
     if "$" not in text:
         return text
-    plan = ctx.plan_tables[0].get(text)
+    plan = RECENT_PLANS[0].get(text)
     if plan is None:
-        plan = _plan_of(text, ctx)
+        plan = plan_of(text)
     if plan is _GENERAL:
         return _eval_tokens(text, scope, ctx)
     if type(plan) is tuple:   # a lone ${expr}: its value, typed
@@ -50,25 +50,17 @@ def _joined(pieces: list[str], ctx: Any) -> str:
 
 
 _GENERAL = object()   # a plan: evaluate token by token (nested $, $(...), invalid text)
-PLAN_GENERATION = 2048   # plans kept per generation (memo.remember): bounded memory
+PLAN_GENERATION = 2048   # plans kept per generation (memo.memoised): bounded memory
 
 
-def _plan_of(text: str, ctx: Any) -> Any:
-    """The plan of a text not in the recent plans: from the older ones, or made now."""
-    tables = ctx.plan_tables
-    plan = tables[1].get(text)
-    if plan is None:
-        plan = _plan(text)
-    remember(tables, text, plan, PLAN_GENERATION)
-    return plan
-
-
-def _plan(text: str) -> Any:
+@memoised(PLAN_GENERATION)
+def plan_of(text: str) -> Any:
     """How to evaluate `text` quickly when it is plain text and `${}`s with nothing nested.
 
     A tuple (compiled, token) for a lone expression, a list of strings and such tuples for a
     mix, or _GENERAL. Only texts whose expressions compile get a plan, so errors (which the
-    general path reports) are unchanged.
+    general path reports) are unchanged. A plan depends on the text alone, so plans are shared
+    by every expansion in the process, like the compiled expressions they hold.
     """
     tokens = lex(text)
     parts: list[Any] = []
@@ -85,6 +77,10 @@ def _plan(text: str) -> Any:
     if len(parts) == 1 and type(parts[0]) is tuple:
         return parts[0]
     return parts
+
+
+# The memo's own [recent, older] tables: callers look a plan up here first, without a call.
+RECENT_PLANS = plan_of.tables   # type: ignore[attr-defined]
 
 
 def _eval_tokens(text: str, scope: Any, ctx: Any) -> Any:

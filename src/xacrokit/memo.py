@@ -43,6 +43,7 @@ def memoised(maxsize: int, second_use: bool = False) -> Callable[[Callable[[Any]
         lookup.__doc__ = function.__doc__
         lookup.__name__ = function.__name__
         lookup.__wrapped__ = function   # type: ignore[attr-defined]
+        lookup.tables = tables          # type: ignore[attr-defined]  # for lookups without a call
         return lookup
     return wrap
 

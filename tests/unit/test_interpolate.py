@@ -8,7 +8,7 @@ import pytest
 
 from xacrokit.context import Context, Options
 from xacrokit.errors import Diagnostic, XacroError
-from xacrokit.interpolate import _GENERAL, eval_text
+from xacrokit.interpolate import _GENERAL, PLAN_GENERATION, RECENT_PLANS, eval_text, plan_of
 from xacrokit.packages import PackageResolver
 from xacrokit.symbols import Scope
 
@@ -77,7 +77,7 @@ def test_mixed_text_is_a_string(text: str, expected: str, scope: Scope, ctx: Con
 def test_text_without_dollar_is_returned_as_is(scope: Scope, ctx: Context) -> None:
     text = "plain {text} (here)"
     assert eval_text(text, scope, ctx) is text
-    assert text not in ctx.plan_tables[0]   # nothing to plan
+    assert text not in RECENT_PLANS[0] and text not in RECENT_PLANS[1]   # nothing to plan
 
 
 def test_extension_result_is_text(scope: Scope, ctx: Context) -> None:
@@ -270,18 +270,18 @@ def test_plan_kinds(scope: Scope, ctx: Context) -> None:
     eval_text("w=${width}!", scope, ctx)
     eval_text("${width}$(arg a)", scope, ctx)
     eval_text("${$(arg a)}", scope, ctx)
-    assert type(ctx.plan_tables[0]["${width}"]) is tuple
-    assert type(ctx.plan_tables[0]["w=${width}!"]) is list
-    assert ctx.plan_tables[0]["w=${width}!"][0] == "w=" and ctx.plan_tables[0]["w=${width}!"][2] == "!"
-    assert ctx.plan_tables[0]["${width}$(arg a)"] is _GENERAL
-    assert ctx.plan_tables[0]["${$(arg a)}"] is _GENERAL
+    assert type(RECENT_PLANS[0]["${width}"]) is tuple
+    assert type(RECENT_PLANS[0]["w=${width}!"]) is list
+    assert RECENT_PLANS[0]["w=${width}!"][0] == "w=" and RECENT_PLANS[0]["w=${width}!"][2] == "!"
+    assert RECENT_PLANS[0]["${width}$(arg a)"] is _GENERAL
+    assert RECENT_PLANS[0]["${$(arg a)}"] is _GENERAL
 
 
 def test_text_that_does_not_compile_keeps_failing(scope: Scope, ctx: Context) -> None:
     """A bad expression gets the general plan, so every evaluation reports the same error."""
     first = error("a ${1 2}", scope, ctx)
     second = error("a ${1 2}", scope, ctx)
-    assert ctx.plan_tables[0]["a ${1 2}"] is _GENERAL
+    assert RECENT_PLANS[0]["a ${1 2}"] is _GENERAL
     assert (first.message, first.span) == (second.message, second.span)
 
 
@@ -316,10 +316,21 @@ def test_side_effects_before_a_failure_happen_once(scope: Scope, ctx: Context) -
 def test_plans_are_kept_in_two_bounded_generations(scope: Scope, ctx: Context) -> None:
     """A document with very many distinct texts does not hold a plan for each: old plans go and
     are made again when needed, with the same results."""
-    from xacrokit.interpolate import PLAN_GENERATION
     first = eval_text("w=${width}", scope, ctx)
+    assert "w=${width}" in RECENT_PLANS[0]
     for n in range(2 * PLAN_GENERATION + 1):
         eval_text(f"${{width + {n}}}", scope, ctx)
-    assert "w=${width}" not in ctx.plan_tables[0] and "w=${width}" not in ctx.plan_tables[1]
-    assert sum(map(len, ctx.plan_tables)) <= 2 * PLAN_GENERATION
+    assert "w=${width}" not in RECENT_PLANS[0] and "w=${width}" not in RECENT_PLANS[1]
+    assert sum(map(len, RECENT_PLANS)) <= 2 * PLAN_GENERATION
     assert eval_text("w=${width}", scope, ctx) == first
+
+
+def test_plans_are_shared_by_every_expansion(scope: Scope, ctx: Context) -> None:
+    """A plan depends on the text alone: another run's context finds it made."""
+    other = Context(Options(), {"a": "1"}, PackageResolver({}, {}, None, use_environment=False),
+                    lambda diagnostic: None)
+    text = "shared ${width} plan"
+    assert eval_text(text, scope, ctx) == "shared 3 plan"
+    made = RECENT_PLANS[0][text]
+    assert eval_text(text, scope, other) == "shared 3 plan"
+    assert RECENT_PLANS[0][text] is made and plan_of(text) is made
