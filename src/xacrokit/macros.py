@@ -52,9 +52,14 @@ class Macro:
 _DEFINING = frozenset(("xacro:macro", "xacro:include", "xacro:insert_block", "xacro:element"))
 
 
+@memoised(4096)
 def may_define_macros(body: Element) -> bool:
     """Whether expanding `body` might define macros; a call of a macro whose body cannot
-    needs no macro scope of its own (an empty scope changes no lookup)."""
+    needs no macro scope of its own (an empty scope changes no lookup).
+
+    Memoised on the element itself: source trees never change, and the parsed trees are
+    shared by later runs, which define the same macros again.
+    """
     todo = [body]
     while todo:
         for child in todo.pop().children:
