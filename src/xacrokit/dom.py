@@ -24,7 +24,7 @@ class Element:
     produced an output element (None for source elements and for top-level output).
     """
 
-    __slots__ = ("tag", "attrs", "children", "pos", "frame", "program")
+    __slots__ = ("tag", "attrs", "children", "pos", "frame", "static")
     kind = ELEMENT
 
     def __init__(self, tag: str, attrs: dict[str, Any] | None = None,
@@ -35,9 +35,9 @@ class Element:
         self.children = children if children is not None else []
         self.pos = pos
         self.frame = frame
-        # the expander's note of how to make the output attributes, from the attributes
-        # alone (expander._attribute_program); None until the element is first expanded
-        self.program: Any = None
+        # the expander's note: None (not looked at yet), False (attributes need evaluating),
+        # or the attributes themselves when they are copied as they are
+        self.static: Any = None
 
     def elements(self) -> list[Element]:
         return [c for c in self.children if c.kind == ELEMENT]

@@ -19,7 +19,7 @@ from .locate import attribute_name_position, attribute_position, text_position
 from .macros import Macro
 from .source import Frame, Pos
 from .symbols import Scope, boolean, literal
-from .interpolate import eval_planned, eval_text, evaluate_compiled, plan_of
+from .interpolate import RECENT_PLANS, eval_text, evaluate_compiled
 
 XACRO = "xacro:"
 _SEQUENCES = (list, tuple)
@@ -96,21 +96,25 @@ class Expander:
             fail(f"the document expands to more than {ctx.options.max_elements} elements",
                  node.pos, stack=ctx.frame, hint="raise the limit with --max-elements N")
         ctx.here = node.pos
-        program = node.program
-        if program is None:
-            program = node.program = _attribute_program(node.attrs)
-        if type(program) is dict:   # nothing to evaluate or drop: a copy
-            return dict(program) if program else {}
+        static = node.static
+        if static is None:
+            static = node.static = _static_attributes(node.attrs)
+        if static is not False:
+            return dict(static) if static else {}
         attrs: dict[str, str] = {}
-        for name, value, plan in program:
-            if plan is not None:
+        plans = RECENT_PLANS[0]
+        for name, value in node.attrs.items():
+            if name.startswith(XACRO):
+                continue
+            if "$" in value:
                 try:
-                    if type(plan) is tuple:   # a lone ${expr}: straight to it
+                    plan = plans.get(value)
+                    if type(plan) is tuple:   # a lone ${expr} seen before: straight to it
                         result = evaluate_compiled(plan[0], plan[1], symbols, ctx)
                         if stand_in and type(result) in _SEQUENCES and not name.startswith("xmlns"):
                             result = ""
                     else:
-                        result = eval_planned(plan, value, symbols, ctx)
+                        result = eval_text(value, symbols, ctx)
                     value = result if type(result) is str else ctx.text(result)
                 except XacroError as err:
                     raise self._locate(err, node, name)
@@ -704,19 +708,12 @@ def _visible_macros(macros: Scope) -> list[tuple[str, Any]]:
     return list(found.items())
 
 
-def _attribute_program(attrs: dict[str, str]) -> Any:
-    """How to make an element's output attributes, noted on the source element at its first use.
-
-    The attributes themselves when they are copied as they are; otherwise a tuple of
-    (name, value, plan) without the xacro:* ones, where plan is None for a value copied as it
-    is and interpolate.plan_of(value) for one to evaluate. Source trees never change, and
-    parsed trees are shared by later runs, so this is worked out once per element.
-    """
-    if not any("$" in value or name.startswith(XACRO) or name == "xmlns:xacro"
-               for name, value in attrs.items()):
-        return attrs
-    return tuple((name, value, plan_of(value) if "$" in value else None)
-                 for name, value in attrs.items() if not name.startswith(XACRO))
+def _static_attributes(attrs: dict[str, str]) -> Any:
+    """The attributes to copy as they are, or False when any needs evaluating or dropping."""
+    for name, value in attrs.items():
+        if "$" in value or name.startswith(XACRO) or name == "xmlns:xacro":
+            return False
+    return attrs
 
 
 def _short_repr(value: Any) -> str:

@@ -24,11 +24,6 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     plan = RECENT_PLANS[0].get(text)
     if plan is None:
         plan = plan_of(text)
-    return eval_planned(plan, text, scope, ctx)
-
-
-def eval_planned(plan: Any, text: str, scope: Any, ctx: Any) -> Any:
-    """eval_text with the text's plan (plan_of) already at hand."""
     if plan is _GENERAL:
         return _eval_tokens(text, scope, ctx)
     if type(plan) is tuple:   # a lone ${expr}: its value, typed

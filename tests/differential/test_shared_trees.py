@@ -23,8 +23,8 @@ from xacrokit.dom import Element
 from xacrokit.memo import WeighedMemo
 from xacrokit.source import Pos
 
-# Element.program is the expander's note of how to make the output attributes, made on first use.
-EXPANDER_NOTES = {"program"}
+# Element.static is the expander's note of what the attributes are, filled in on first use.
+EXPANDER_NOTES = {"static"}
 
 
 def snapshot(node: Any) -> Any:
