@@ -70,9 +70,10 @@ def parse_file(path: str, display: str | None = None, stack: Frame | None = None
 # Trees of parsed files, shared by the expansions of this process (a memo of a pure function,
 # like the compiled expressions): the expander never changes a source tree, so a file read
 # again with the same name and text has the same tree. Files are still read every time, so a
-# changed file is parsed anew. The budget is in characters of source; a tree takes ~9 bytes
-# per character, so the two generations hold at most ~18 MB.
-PARSED_BUDGET = 1024 * 1024
+# changed file is parsed anew. The budget is in characters of source (PR2's 53 files have
+# 160,000); a tree takes ~9 bytes per character, so the two generations hold at most ~36 MB,
+# and a file is kept only if a run of it needed that much anyway.
+PARSED_BUDGET = 2 * 1024 * 1024
 _parsed = WeighedMemo(PARSED_BUDGET)
 
 

@@ -61,7 +61,7 @@ class WeighedMemo:
 
     For results that differ widely in size, such as parsed files: the recent generation takes
     results until their weights add up to `budget`, then becomes the older one. A result
-    heavier than a quarter of the budget is not kept at all.
+    heavier than the whole budget is not kept at all.
     """
 
     __slots__ = ("tables", "weight", "budget")
@@ -83,7 +83,7 @@ class WeighedMemo:
         return found[0]
 
     def put(self, key: Any, value: Any, weight: int) -> None:
-        if weight * 4 > self.budget:
+        if weight > self.budget:
             return
         if self.weight + weight > self.budget:
             self.tables[1] = self.tables[0]

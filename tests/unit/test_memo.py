@@ -108,9 +108,10 @@ def test_weighed_memo_keeps_a_result_read_from_the_older_generation() -> None:
     assert table.get("x") is None
 
 
-def test_weighed_memo_does_not_keep_a_result_heavier_than_a_quarter_of_the_budget() -> None:
+def test_weighed_memo_does_not_keep_a_result_heavier_than_the_budget() -> None:
     table = WeighedMemo(100)
     table.put("small", 1, 25)
-    table.put("big", 2, 26)
+    table.put("whole", 2, 100)   # fills a generation of its own
+    table.put("big", 3, 101)
     assert table.get("big") is None
-    assert table.get("small") == 1
+    assert table.get("whole") == 2 and table.get("small") == 1
