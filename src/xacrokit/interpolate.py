@@ -4,7 +4,7 @@ from __future__ import annotations
 
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
-    from typing import Any
+    from typing import Any, NoReturn
 
 from .errors import XacroError, did_you_mean
 from .expressions import ExpressionError, compile_expression
@@ -28,15 +28,34 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
         return _eval_tokens(text, scope, ctx)
     if type(plan) is tuple:   # a lone ${expr}: its value, typed
         return evaluate_compiled(plan[0], plan[1], scope, ctx)
-    text_of = ctx.text
+    # The loop of every mixed text: a lone name is looked up here, and a number the policy
+    # writes at once is written here (one call less each, for the commonest pieces).
+    policy = ctx.policy
+    quick_types, quick_int = policy.quick_text_types, policy.quick_int
     pieces = []
+    size = 0
     for part in plan:
         if type(part) is not str:
-            part = evaluate_compiled(part[0], part[1], scope, ctx)
-            if type(part) is not str:
-                part = text_of(part)
+            compiled, token = part
+            name = compiled.name
+            if name is None:
+                part = evaluate_compiled(compiled, token, scope, ctx)
+            else:
+                try:
+                    part = scope[name]
+                except Exception as exc:
+                    _reraise(exc, compiled, token, scope)
+            kind = type(part)
+            if kind is not str:
+                if kind in quick_types or (kind is int and -quick_int < part < quick_int):
+                    part = str(part)
+                else:
+                    part = ctx.text(part)
+        size += len(part)
         pieces.append(part)
-    return _joined(pieces, ctx)
+    if size > policy.limits.max_string:
+        return _joined(pieces, ctx)   # refused there
+    return "".join(pieces)
 
 
 def _joined(pieces: list[str], ctx: Any) -> str:
@@ -151,25 +170,30 @@ def evaluate_compiled(compiled: Any, token: Token, scope: Any, ctx: Any) -> Any:
         if name is not None:   # a lone name: the scope's lookup, as eval does it (no code to run)
             return scope[name]
         return ctx.policy.evaluate(compiled, scope)
-    except KeyError as exc:
-        if name is None:
+    except Exception as exc:
+        _reraise(exc, compiled, token, scope)
+
+
+def _reraise(exc: Exception, compiled: Any, token: Token, scope: Any) -> NoReturn:
+    """Raise what the failure of a compiled expression means to the user (called in its except)."""
+    if isinstance(exc, XacroError):
+        _mark(exc, token)
+        if not any(note.startswith("when evaluating expression") for note in exc.notes):
+            exc.notes.append(f"when evaluating expression '{token.value}'")
+        raise exc
+    if isinstance(exc, KeyError):
+        if compiled.name is None:
             raise _user_error(exc, token) from None
-        raise _name_error(undefined_name(name), token, scope) from None
-    except XacroError as err:
-        _mark(err, token)
-        if not any(note.startswith("when evaluating expression") for note in err.notes):
-            err.notes.append(f"when evaluating expression '{token.value}'")
-        raise
-    except NameError as exc:
+        raise _name_error(undefined_name(compiled.name), token, scope) from None
+    if isinstance(exc, NameError):
         raise _name_error(exc, token, scope) from None
-    except SandboxError as exc:
+    if isinstance(exc, SandboxError):
         raise _expression_error(str(exc), token) from None
-    except RecursionError:
+    if isinstance(exc, RecursionError):
         raise _expression_error("expression recursion is too deep", token) from None
-    except MemoryError:
+    if isinstance(exc, MemoryError):
         raise _expression_error("expression ran out of memory", token) from None
-    except Exception as exc:   # the user's expression raised: report it as theirs
-        raise _user_error(exc, token) from None
+    raise _user_error(exc, token) from None   # the user's expression raised: report it as theirs
 
 
 def _user_error(exc: Exception, token: Token) -> XacroError:

@@ -118,6 +118,11 @@ class Policy:
         self.formatter: Any = None   # made on first use (str.format is rare; `string` costs start-up)
         self.helpers = (self.getattr, self.call, self.binop, _no_store, self.tick, self.format,
                         self.compare, self.join)
+        # the usual results, written at once: a float, a bool or a machine-sized integer has
+        # at most SHORT_TEXT characters, so only a tiny string limit can refuse one (text())
+        quick = self.limits.max_string >= SHORT_TEXT
+        self.quick_text_types = frozenset((float, bool)) if quick else frozenset()
+        self.quick_int = _SHORT_INT if quick else 0   # |int| below it: written at once
 
     def evaluate(self, compiled: Compiled, scope: dict) -> Any:
         if not compiled.guarded:
@@ -147,10 +152,7 @@ class Policy:
         kind = type(value)
         if kind is str:
             return value
-        # the usual results, written at once: a float, a bool or a machine-sized integer
-        # has at most SHORT_TEXT characters, so only a tiny string limit can refuse one
-        if (kind is float or kind is bool or (kind is int and -_SHORT_INT < value < _SHORT_INT)) \
-                and self.limits.max_string >= SHORT_TEXT:
+        if kind in self.quick_text_types or (kind is int and -self.quick_int < value < self.quick_int):
             return str(value)
         self.check_text_size(value)
         try:

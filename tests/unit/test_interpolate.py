@@ -334,3 +334,58 @@ def test_plans_are_shared_by_every_expansion(scope: Scope, ctx: Context) -> None
     made = RECENT_PLANS[0][text]
     assert eval_text(text, scope, other) == "shared 3 plan"
     assert RECENT_PLANS[0][text] is made and plan_of(text) is made
+
+
+def tiny_limit_context(max_string: int) -> Context:
+    return Context(Options(max_string_length=max_string), {"a": "1"},
+                   PackageResolver({}, {}, None, use_environment=False), lambda diagnostic: None)
+
+
+@pytest.mark.parametrize("value", ["0.5", "True", "10 ** 15"])
+def test_a_tiny_string_limit_refuses_numbers_inside_mixed_text(value: str) -> None:
+    """Mixed text writes numbers itself, by the policy's rule: under a tiny limit it refuses
+    what the policy refuses, as a lone expression's text does."""
+    ctx = tiny_limit_context(10)
+    scope = ctx.new_scope()
+    scope.define("v", f"${{{value}}}", lazy=True)
+    with pytest.raises(XacroError, match="max-string-length"):
+        eval_text("x=${v}", scope, ctx)
+    with pytest.raises(XacroError, match="max-string-length"):
+        ctx.text(eval_text("${v}", scope, ctx))
+
+
+def test_under_a_tiny_limit_short_integers_are_still_written_in_mixed_text() -> None:
+    ctx = tiny_limit_context(10)
+    scope = ctx.new_scope()
+    scope.define("v", "12345", lazy=False)
+    assert eval_text("x=${v}", scope, ctx) == "x=12345"
+
+
+@pytest.mark.parametrize("value, text", [
+    ("3", "3"), ("-7", "-7"), ("2.5", "2.5"), ("1e-7", "1e-07"), ("True", "True"),
+    ("10 ** 20", "100000000000000000000"), ("[1, 2]", "[1, 2]"), ("'s'", "s"),
+])
+def test_mixed_text_writes_values_as_a_lone_expression_does(value: str, text: str, scope: Scope,
+                                                           ctx: Context) -> None:
+    scope.define("v", f"${{{value}}}", lazy=True)
+    assert eval_text("<${v}>", scope, ctx) == f"<{text}>"
+    assert ctx.text(eval_text("${v}", scope, ctx)) == text
+
+
+def test_an_undefined_name_in_mixed_text_fails_as_on_the_general_path(scope: Scope, ctx: Context) -> None:
+    quick = error("a ${widht} b", scope, ctx)
+    general = error("a ${widht} b$(arg a)", scope, ctx)
+    assert quick.message == general.message and "did you mean 'width'" in quick.message
+    assert quick.span == general.span == (2, 8)
+    assert quick.notes == general.notes
+
+
+def test_a_lazy_property_failing_inside_mixed_text_fails_once(scope: Scope, ctx: Context) -> None:
+    """The name's lookup runs the property's expression once; its error comes out marked at
+    the name, with the note of the expression that failed."""
+    scope.define("items", [1], lazy=False)
+    scope.define("bad", "${items.pop(0) / 0}", lazy=True)
+    err = error("a ${bad} b", scope, ctx)
+    assert "division by zero" in err.message
+    assert scope["items"] == []
+    assert any("when evaluating expression" in note for note in err.notes)
