@@ -103,6 +103,7 @@ class Expander:
             return dict(static) if static else {}
         attrs: dict[str, str] = {}
         plans = RECENT_PLANS[0]
+        quick_types, quick_int = ctx.policy.quick_text_types, ctx.policy.quick_int
         for name, value in node.attrs.items():
             if name.startswith(XACRO):
                 continue
@@ -115,7 +116,13 @@ class Expander:
                             result = ""
                     else:
                         result = eval_text(value, symbols, ctx)
-                    value = result if type(result) is str else ctx.text(result)
+                    kind = type(result)
+                    if kind is str:
+                        value = result
+                    elif kind in quick_types or (kind is int and -quick_int < result < quick_int):
+                        value = str(result)   # the policy's quick rule (Policy.text), two calls fewer
+                    else:
+                        value = ctx.text(result)
                 except XacroError as err:
                     raise self._locate(err, node, name)
                 # Context.count_output, inline: this runs for every evaluated attribute

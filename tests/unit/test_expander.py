@@ -929,3 +929,20 @@ def test_attribute_inside_a_conditional_in_a_macro_does_not_reach_the_caller() -
            '<xacro:if value="1"><xacro:attribute name="a" value="x"/><c/></xacro:if></xacro:macro>'
            '<p><xacro:m/></p></robot>')
     assert "<p>" in process_string(doc) and 'a="x"' not in process_string(doc)
+
+
+@pytest.mark.parametrize("value", ["${0.5}", "${1 == 1}", "${10 ** 15}", "${[1, 2]}"])
+def test_attribute_values_are_written_by_the_policy_rule_under_a_tiny_string_limit(value: str) -> None:
+    """An attribute writes quick numbers itself; under a string limit below the longest
+    float's text it refuses what Policy.text refuses, at the attribute."""
+    err = fails(f'<a v="{value}"/>', max_string_length=10)
+    assert "max-string-length" in err.message
+    assert err.pos is not None and err.pos.col > 1
+
+
+@pytest.mark.parametrize("value, written", [
+    ("${0.5}", "0.5"), ("${1 == 1}", "True"), ("${-12}", "-12"), ("${10 ** 20}", "100000000000000000000"),
+    ("${[1, 2]}", "[1, 2]"),
+])
+def test_attribute_values_are_written_as_python_writes_them(value: str, written: str) -> None:
+    assert out(f'<a v="{value}"/>') == inner(f'<a v="{written}"/>')
