@@ -7,6 +7,10 @@ text keeps its own whitespace; CDATA is written without indentation or newline.
 
 from __future__ import annotations
 
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    from typing import Any
+
 from .dom import CDATA, COMMENT, DOCTYPE, ELEMENT, MARKER, PI, TEXT, Comment, Document, Element
 
 BANNER_RULE = "=" * 83
@@ -79,61 +83,64 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                    limit: int | None = None) -> None:
     """Write an element and its subtree (iteratively, so any depth works)."""
     append = out.append
-    # A stack of (children iterator, indent of the children, closing text) for open elements.
+    # The open elements above the current one: (their children iterator, the indent of
+    # those children, their closing tag). The current one's are in locals.
     stack: list[tuple] = []
-    element, level = root, indent
+    children_iter: Any = iter((root,))
+    inner, closing = indent, ""
     size = 0
     empty_end, open_end = "/>" + newl, ">" + newl
     while True:
-        if element is not None:
+        for element in children_iter:
+            kind = element.kind
+            if kind != ELEMENT:
+                if kind == TEXT or kind == MARKER:
+                    data = element.data
+                    if data and not data.isspace():
+                        text = escape(f"{inner}{data}{newl}")
+                        size += len(text)
+                        append(text)
+                else:
+                    write_node(element, out, inner, addindent, newl)
+                continue
             tag = element.tag
             attrs = element.attrs
             if len(attrs) == 1:   # the most common case, without sorting
                 for name, value in attrs.items():
                     if "&" in value or "<" in value or '"' in value or ">" in value:
                         value = escape(value)
-                    start = f'{level}<{tag} {name}="{value}"'
+                    start = f'{inner}<{tag} {name}="{value}"'
             elif attrs:
-                start = level + "<" + tag + "".join(
+                start = inner + "<" + tag + "".join(
                     [f' {name}="{escape(attrs[name])}"' for name in sorted(attrs)])
             else:
-                start = level + "<" + tag
-            append(start)
+                start = inner + "<" + tag
             children = element.children
+            descend = False
             if not children:
-                append(empty_end)
+                append(start + empty_end)
             elif len(children) == 1 and (children[0].kind == TEXT or children[0].kind == MARKER):
                 text = escape(children[0].data)
                 size += len(text)
-                append(f">{text}</{tag}>{newl}")
+                append(f"{start}>{text}</{tag}>{newl}")
             else:
-                append(open_end)
-                stack.append((iter(children), level + addindent, f"{level}</{tag}>{newl}"))
-            element = None
+                append(start + open_end)
+                descend = True   # after the limit check
             if limit is not None:
                 size += len(start) + 2 * len(tag)
                 if size > limit:
                     raise SerializeError(f"the output is larger than {limit} bytes "
                                          "(--max-output-bytes)")
-        if not stack:
-            return
-        children_iter, inner, closing = stack[-1]
-        for child in children_iter:
-            kind = child.kind
-            if kind == ELEMENT:
-                element, level = child, inner
-                break
-            if kind == TEXT or kind == MARKER:
-                data = child.data
-                if data and not data.isspace():
-                    text = escape(f"{inner}{data}{newl}")
-                    size += len(text)
-                    append(text)
-            else:
-                write_node(child, out, inner, addindent, newl)
-        else:
-            stack.pop()
+            if descend:
+                stack.append((children_iter, inner, closing))
+                closing = f"{inner}</{tag}>{newl}"
+                children_iter, inner = iter(children), inner + addindent
+                break   # on with the children
+        else:   # the current element's children are done
+            if not stack:
+                return
             append(closing)
+            children_iter, inner, closing = stack.pop()
 
 
 def _write_doctype(node: object, out: list[str], newl: str) -> None:

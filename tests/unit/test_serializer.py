@@ -219,3 +219,45 @@ def test_banner_serializes() -> None:
     """The banner comments can always be written, even for a name full of dashes."""
     text = serialize(doc(Element("r"), before=banner("x--y--.xacro")))
     assert text.count("<!--") == 4
+
+
+# -- the output limit -------------------------------------------------------------------------
+
+def sample_tree() -> Element:
+    leaves = [Element("leaf", {"name": f"n{i}", "xyz": "0 0 1"}) for i in range(30)]
+    texts = [Element("note", {}, [Text("x" * 40)]) for _ in range(10)]
+    return Element("robot", {"name": "r"}, [Element("group", {}, leaves), *texts, Comment(" end ")])
+
+
+def test_a_limit_above_the_output_changes_nothing() -> None:
+    """The size is estimated (each tag counts twice), at most twice the real length."""
+    root = sample_tree()
+    text = serialize(doc(root))
+    assert serialize(doc(root), limit=2 * len(text)) == text
+
+
+def test_a_limit_far_below_the_output_is_refused() -> None:
+    with pytest.raises(SerializeError, match="larger than 100 bytes"):
+        serialize(doc(sample_tree()), limit=100)
+
+
+def test_the_text_of_a_one_line_element_counts_at_that_element() -> None:
+    """An element written on one line with its text is checked with its text counted."""
+    root = Element("r", {}, [Element("a", {}, [Text("x" * 1000)])])
+    with pytest.raises(SerializeError):
+        serialize(doc(root), limit=500)
+
+
+def test_refusal_is_monotonic_in_the_limit() -> None:
+    """Whatever limit is first refused, every smaller one is refused too."""
+    root = sample_tree()
+    full = len(serialize(doc(root)))
+    refused = []
+    for limit in range(0, 2 * full + 1, 37):
+        try:
+            serialize(doc(root), limit=limit)
+            refused.append(False)
+        except SerializeError:
+            refused.append(True)
+    assert refused[0] and not refused[-1]
+    assert refused == sorted(refused, reverse=True)
