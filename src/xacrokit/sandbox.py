@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from typing import Any, Callable, Iterable
 
 from .expressions import Compiled
+from .memo import memoised
 
 SAFE_VALUE_TYPES: tuple[type, ...] = (str, int, float, bool, complex, list, tuple, dict, set,
                                       frozenset, range, slice, bytes, type(None))
@@ -600,7 +601,13 @@ def _field_name_split(field_name: str) -> tuple[Any, Iterable[tuple[bool, Any]]]
 
 
 def checked_math() -> dict[str, Any]:
-    """math's names, with the functions whose cost grows with their argument bounded."""
+    """math's names, with the functions whose cost grows with their argument bounded (a new
+    dict each call, for the caller to extend; the functions are made once per process)."""
+    return dict(_checked_math(None))
+
+
+@memoised(1)
+def _checked_math(_: None) -> dict[str, Any]:
     names = {k: v for k, v in math.__dict__.items() if not k.startswith("_")}
 
     def bounded(func: Callable[..., Any], limit: int) -> Callable[..., Any]:

@@ -246,3 +246,12 @@ def test_under_a_tiny_limit_integers_are_measured_by_their_digits() -> None:
 def test_an_integer_too_long_to_write_is_refused() -> None:
     with pytest.raises(SandboxError, match="4300 digits"):
         Policy(Limits()).text(10 ** 5000)
+
+
+def test_checked_math_gives_each_caller_its_own_dict() -> None:
+    """The bounded functions are made once, but a caller that adds names changes only its copy."""
+    first = checked_math()
+    first["extra"] = 1
+    second = checked_math()
+    assert "extra" not in second
+    assert second["factorial"] is first["factorial"]
