@@ -19,7 +19,7 @@ from .expressions import ExpressionError, compile_expression
 from .sandbox import Limits, Policy, SandboxError
 from .interpolate import eval_text
 from .loader import parse_file, read_source
-from .namespace import Namespace, build_globals, exposed_callables
+from .namespace import Namespace, globals_and_callables
 from .packages import InvalidPackageName, PackageNotFound, PackageResolver
 from .source import Frame, Pos
 from .symbols import Scope, Unevaluated
@@ -118,11 +118,10 @@ class Context:
         self.max_collection = options.max_collection
         # a weak proxy: the globals' functions referring back to the context would make a
         # reference cycle, so a finished run's tree would wait for the cyclic collector
-        self.globals = build_globals(proxy(self))
+        self.globals, callables = globals_and_callables(proxy(self))
         limits = Limits(options.max_int_bits, options.max_string_length, options.max_collection,
                         options.max_work)
-        self.policy = Policy(limits, (Scope, Namespace, YamlDict, YamlList),
-                             exposed_callables(self.globals))
+        self.policy = Policy(limits, (Scope, Namespace, YamlDict, YamlList), callables)
         self._yaml_loader: type | None = None
         self.guard = None if options.trusted else FileGuard(options, input_path, resolver.explicit)
 

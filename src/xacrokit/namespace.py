@@ -8,6 +8,7 @@ if TYPE_CHECKING:
     from typing import Any, Callable
 
 from .errors import fail
+from .memo import memoised
 from .sandbox import SandboxError, checked_math, checked_round, trusted
 from .yamlio import YamlDict
 
@@ -62,11 +63,31 @@ def tokenize(text: str, sep: str = ",; ", skip_empty: bool = True) -> list[str]:
 
 
 def build_globals(host: Host) -> dict[str, Any]:
-    """A fresh dict of global symbols bound to one processing context.
+    """A fresh dict of global symbols bound to one processing context (see globals_and_callables)."""
+    return globals_and_callables(host)[0]
+
+
+@memoised(1)
+def _shared(_: None) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any], frozenset[int]]:
+    """What every run's globals hold alike, made once per process: the builtins of python.*
+    and of the top level, math's checked names, and the identities of their callables."""
+    python = {name: getattr(builtins, name) for name in PYTHON_BUILTINS}
+    direct = {name: getattr(builtins, name) for name in DIRECT_BUILTINS}
+    python["round"] = direct["round"] = checked_round
+    math_names = checked_math()
+    ids = frozenset(id(v) for v in (*python.values(), *direct.values(), *math_names.values(),
+                                    sorted, checked_round, YamlDict) if callable(v))
+    return python, direct, math_names, ids
+
+
+def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
+    """A fresh dict of global symbols bound to one processing context, and the identities of
+    every callable it exposes (what exposed_callables finds, without walking it each run).
 
     The functions reach the context only through `host` (the context passes a weak proxy of
     itself, so that it and everything it holds are freed as soon as the run's result is).
     """
+    shared_python, shared_direct, shared_math, shared_ids = _shared(None)
     symbols: dict[str, Any] = {}
 
     def deprecated(func: Callable[..., Any], name: str, ns: str) -> Callable[..., Any]:
@@ -84,19 +105,17 @@ def build_globals(host: Host) -> dict[str, Any]:
                                f"{host.max_collection} (--max-collection)")
         return span
 
-    python = Namespace({name: getattr(builtins, name) for name in PYTHON_BUILTINS})
+    python = Namespace(shared_python)
     python["range"] = trusted(checked_range)
     python["sorted"] = sorted
-    symbols.update({name: getattr(builtins, name) for name in DIRECT_BUILTINS})
+    symbols.update(shared_direct)
     symbols["sorted"] = deprecated(sorted, "sorted", "python")
     symbols["sorted"].xacro_key_caller = True   # it calls key= itself: the sandbox guards that
-    python["round"] = symbols["round"] = checked_round
     symbols["range"] = deprecated(checked_range, "range", "python")
     symbols["python"] = python
 
-    math_names = checked_math()
-    symbols["math"] = Namespace(math_names)
-    symbols.update(math_names)
+    symbols["math"] = Namespace(shared_math)
+    symbols.update(shared_math)
 
     def message_function(severity: str, location_default: bool) -> Callable[..., str]:
         def emit(*args: Any, print_location: bool = location_default, **kwargs: Any) -> str:
@@ -130,7 +149,9 @@ def build_globals(host: Host) -> dict[str, Any]:
     symbols["xacro"] = xacro
     for name in ("load_yaml", "abs_filename", "dotify"):
         symbols[name] = deprecated(xacro[name], name, "xacro")
-    return symbols
+    own = [python["range"], symbols["sorted"], symbols["range"], *xacro.values(),
+           symbols["load_yaml"], symbols["abs_filename"], symbols["dotify"]]
+    return symbols, shared_ids.union(id(f) for f in own if callable(f))
 
 
 def exposed_callables(symbols: dict[str, Any]) -> frozenset[int]:

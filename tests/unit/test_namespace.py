@@ -10,7 +10,7 @@ import pytest
 
 from xacrokit.errors import XacroError
 from xacrokit.sandbox import SandboxError
-from xacrokit.namespace import (DIRECT_BUILTINS, PYTHON_BUILTINS, Namespace, build_globals,
+from xacrokit.namespace import (DIRECT_BUILTINS, PYTHON_BUILTINS, Namespace, build_globals, globals_and_callables,
                                 exposed_callables, tokenize)
 from xacrokit.yamlio import YamlDict
 
@@ -281,3 +281,18 @@ def test_round_is_bounded_but_rounds_like_python(symbols: dict[str, Any]) -> Non
     assert rounded(2.5) == 2 and type(rounded(2.5)) is int
     with pytest.raises(SandboxError):
         rounded(5, -10**9)
+
+
+def test_the_callables_listed_with_the_globals_are_exactly_those_exposed(host: FakeHost) -> None:
+    """globals_and_callables lists the callables without walking the globals: the same set."""
+    symbols, ids = globals_and_callables(host)
+    assert ids == exposed_callables(symbols)
+
+
+def test_shared_globals_are_copied_into_each_run(host: FakeHost) -> None:
+    """The builtins and math names are made once, but each run's namespaces are its own."""
+    first, second = build_globals(host), build_globals(host)
+    first["math"]["extra"] = 1
+    first["extra"] = 1
+    assert "extra" not in second["math"] and "extra" not in second
+    assert first["math"]["factorial"] is second["math"]["factorial"]
