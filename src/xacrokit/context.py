@@ -114,7 +114,7 @@ class Context:
         self.diagnostics = 0
         self.diagnostic_chars = 0
         self.empty_builtins: dict[str, Any] = {}   # every scope's __builtins__ (one per run)
-        self.real_paths: dict[str, str] = {}   # include name -> real path (cycle checks)
+        self.file_identities: dict[str, Any] = {}   # include name -> Expander.file_identity
         self.max_collection = options.max_collection
         # a weak proxy: the globals' functions referring back to the context would make a
         # reference cycle, so a finished run's tree would wait for the cyclic collector

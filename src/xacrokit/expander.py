@@ -436,19 +436,27 @@ class Expander:
 
     def _check_cycle(self, filename: str, node: Element) -> None:
         ctx = self.ctx
-        target = self.real_path(filename)
+        target = self.file_identity(filename)
         chain = [f for f in ctx.filestack if f is not None]
-        real = [self.real_path(f) for f in chain]
-        if target in real:
-            cycle = chain[real.index(target):] + [filename]
+        identities = [self.file_identity(f) for f in chain]
+        if target in identities:
+            cycle = chain[identities.index(target):] + [filename]
             fail(f"file includes itself: {' -> '.join(cycle)}", self.at(node, "filename"), stack=ctx.frame,
                  hint="remove the include, or guard it so it is not included again")
 
-    def real_path(self, filename: str) -> str:
-        """The file's real path (symlinks resolved), remembered: the include chain asks often."""
-        known = self.ctx.real_paths.get(filename)
+    def file_identity(self, filename: str) -> Any:
+        """What a file name stands for, for the cycle check: the file's device and inode (one
+        stat, whatever symlinks or hard links lead there), or its real path when it cannot be
+        stat'ed (loading it then reports why). Remembered: the include chain asks often."""
+        known = self.ctx.file_identities.get(filename)
         if known is None:
-            known = self.ctx.real_paths[filename] = os.path.realpath(self.ctx.open_path(filename))
+            path = self.ctx.open_path(filename)
+            try:
+                status = os.stat(path)
+                known = (status.st_dev, status.st_ino)
+            except (OSError, ValueError):
+                known = os.path.realpath(path)
+            self.ctx.file_identities[filename] = known
         return known
 
     def dynamic_call(self, node: Element, container: Element, macros: Scope, symbols: Scope,

@@ -511,6 +511,26 @@ def test_include_cycle(tmp_path: Path) -> None:
     assert (info.value.file, info.value.line, info.value.column) == (b, 2, 26)
 
 
+def test_an_include_cycle_through_a_hard_link_is_found(tmp_path: Path) -> None:
+    """A file is known by its device and inode: another name for the same file is the same file."""
+    top = write(tmp_path / "a.xacro", '<xacro:include filename="other_name.xacro"/>')
+    os.link(top, tmp_path / "other_name.xacro")
+    with pytest.raises(XacroError) as info:
+        expand_file(str(top))
+    other = os.path.join(str(tmp_path), "other_name.xacro")
+    assert info.value.message == f"file includes itself: {top} -> {other}"
+
+
+def test_an_include_cycle_through_a_symlinked_folder_is_found(tmp_path: Path) -> None:
+    (tmp_path / "real").mkdir()
+    (tmp_path / "alias").symlink_to(tmp_path / "real")
+    alias = tmp_path / "alias" / "a.xacro"
+    top = write(tmp_path / "real" / "a.xacro", f'<xacro:include filename="{alias}"/>')
+    with pytest.raises(XacroError) as info:
+        expand_file(str(top))
+    assert info.value.message == f"file includes itself: {top} -> {alias}"
+
+
 def test_include_self(tmp_path: Path) -> None:
     top = write(tmp_path / "self.xacro", '<xacro:include filename="self.xacro"/>')
     with pytest.raises(XacroError) as info:
