@@ -69,17 +69,19 @@ def _joined(pieces: list[str], ctx: Any) -> str:
 
 
 _GENERAL = object()   # a plan: evaluate token by token (nested $, $(...), invalid text)
-PLAN_GENERATION = 2048   # plans kept per generation (memo.memoised): bounded memory
+PLAN_GENERATION = 16384   # plans kept per generation (memo.memoised), from a text's second use on
 
 
-@memoised(PLAN_GENERATION)
+@memoised(PLAN_GENERATION, second_use=True)
 def plan_of(text: str) -> Any:
     """How to evaluate `text` quickly when it is plain text and `${}`s with nothing nested.
 
     A tuple (compiled, token) for a lone expression, a list of strings and such tuples for a
     mix, or _GENERAL. Only texts whose expressions compile get a plan, so errors (which the
     general path reports) are unchanged. A plan depends on the text alone, so plans are shared
-    by every expansion in the process, like the compiled expressions they hold.
+    by every expansion in the process, like the compiled expressions they hold, and kept from a
+    text's second use on: a first run keeps no plan of a one-off text (bounded peak memory),
+    and a repeated run finds even long chains of one-off properties planned.
     """
     tokens = lex(text)
     parts: list[Any] = []

@@ -266,10 +266,11 @@ def test_same_text_in_different_scopes_gives_each_scopes_value(scope: Scope, ctx
 
 def test_plan_kinds(scope: Scope, ctx: Context) -> None:
     """A lone expression plans to one (compiled, token); a mix to a list; nesting to general."""
-    eval_text("${width}", scope, ctx)
-    eval_text("w=${width}!", scope, ctx)
-    eval_text("${width}$(arg a)", scope, ctx)
-    eval_text("${$(arg a)}", scope, ctx)
+    for _ in range(2):   # plans are kept from a text's second use on
+        eval_text("${width}", scope, ctx)
+        eval_text("w=${width}!", scope, ctx)
+        eval_text("${width}$(arg a)", scope, ctx)
+        eval_text("${$(arg a)}", scope, ctx)
     assert type(RECENT_PLANS[0]["${width}"]) is tuple
     assert type(RECENT_PLANS[0]["w=${width}!"]) is list
     assert RECENT_PLANS[0]["w=${width}!"][0] == "w=" and RECENT_PLANS[0]["w=${width}!"][2] == "!"
@@ -317,12 +318,23 @@ def test_plans_are_kept_in_two_bounded_generations(scope: Scope, ctx: Context) -
     """A document with very many distinct texts does not hold a plan for each: old plans go and
     are made again when needed, with the same results."""
     first = eval_text("w=${width}", scope, ctx)
+    assert eval_text("w=${width}", scope, ctx) == first
     assert "w=${width}" in RECENT_PLANS[0]
     for n in range(2 * PLAN_GENERATION + 1):
-        eval_text(f"${{width + {n}}}", scope, ctx)
+        for _ in range(2):
+            eval_text(f"${{width + {n}}}", scope, ctx)
     assert "w=${width}" not in RECENT_PLANS[0] and "w=${width}" not in RECENT_PLANS[1]
     assert sum(map(len, RECENT_PLANS)) <= 2 * PLAN_GENERATION
     assert eval_text("w=${width}", scope, ctx) == first
+
+
+def test_a_text_used_once_is_not_kept(scope: Scope, ctx: Context) -> None:
+    """A first use plans without keeping (a one-off text holds no memory); the second keeps."""
+    text = "once ${width} only"
+    assert eval_text(text, scope, ctx) == "once 3 only"
+    assert text not in RECENT_PLANS[0] and text not in RECENT_PLANS[1]
+    assert eval_text(text, scope, ctx) == "once 3 only"
+    assert text in RECENT_PLANS[0]
 
 
 def test_plans_are_shared_by_every_expansion(scope: Scope, ctx: Context) -> None:
@@ -330,7 +342,7 @@ def test_plans_are_shared_by_every_expansion(scope: Scope, ctx: Context) -> None
     other = Context(Options(), {"a": "1"}, PackageResolver({}, {}, None, use_environment=False),
                     lambda diagnostic: None)
     text = "shared ${width} plan"
-    assert eval_text(text, scope, ctx) == "shared 3 plan"
+    assert eval_text(text, scope, ctx) == eval_text(text, scope, ctx) == "shared 3 plan"
     made = RECENT_PLANS[0][text]
     assert eval_text(text, scope, other) == "shared 3 plan"
     assert RECENT_PLANS[0][text] is made and plan_of(text) is made
