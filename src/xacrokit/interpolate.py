@@ -69,7 +69,7 @@ def _joined(pieces: list[str], ctx: Any) -> str:
 
 
 _GENERAL = object()   # a plan: evaluate token by token (nested $, $(...), invalid text)
-PLAN_GENERATION = 16384   # plans kept per generation (memo.memoised), from a text's second use on
+PLAN_GENERATION = 32768   # plans kept per generation (memo.memoised), from a text's second use on
 
 
 @memoised(PLAN_GENERATION, second_use=True)

@@ -316,15 +316,19 @@ def test_side_effects_before_a_failure_happen_once(scope: Scope, ctx: Context) -
 
 def test_plans_are_kept_in_two_bounded_generations(scope: Scope, ctx: Context) -> None:
     """A document with very many distinct texts does not hold a plan for each: old plans go and
-    are made again when needed, with the same results."""
+    are made again when needed, with the same results. (Stand-in entries fill the generations:
+    planning 2 x PLAN_GENERATION real texts would take seconds.)"""
     first = eval_text("w=${width}", scope, ctx)
     assert eval_text("w=${width}", scope, ctx) == first
     assert "w=${width}" in RECENT_PLANS[0]
-    for n in range(2 * PLAN_GENERATION + 1):
-        for _ in range(2):
-            eval_text(f"${{width + {n}}}", scope, ctx)
+    for round_ in range(2):
+        recent = RECENT_PLANS[0]
+        for n in range(PLAN_GENERATION - len(recent)):
+            recent[f"stand-in {round_} {n}"] = _GENERAL
+        for _ in range(2):   # kept at its second use: the full recent generation turns older
+            eval_text(f"${{width + {round_}}}", scope, ctx)
+        assert len(RECENT_PLANS[0]) == 1 and len(RECENT_PLANS[1]) == PLAN_GENERATION
     assert "w=${width}" not in RECENT_PLANS[0] and "w=${width}" not in RECENT_PLANS[1]
-    assert sum(map(len, RECENT_PLANS)) <= 2 * PLAN_GENERATION
     assert eval_text("w=${width}", scope, ctx) == first
 
 
