@@ -17,9 +17,11 @@ def memoised(maxsize: int, second_use: bool = False) -> Callable[[Callable[[Any]
     full it becomes the older one and the oldest results go. What is used keeps its place,
     and memory stays bounded.
 
-    With `second_use`, a result is kept only when its key comes a second time (the keys seen
-    once are remembered, not their results): a document of many one-off expressions (a long
-    chain of properties) does not hold them all, and repeated ones are still made once.
+    With `second_use`, once the recent generation holds maxsize / 32 results, a result is kept
+    only when its key comes a second time (the keys seen once are remembered, not their
+    results): a document of many one-off expressions (a long chain of properties) does not
+    hold them all, and repeated ones are still made once. Below that, results are kept at
+    their first use, so a run of an ordinary document makes nothing twice.
 
     Only for pure functions: the table is shared by every caller in the process, so what it
     holds must not depend on who asks.
@@ -27,6 +29,7 @@ def memoised(maxsize: int, second_use: bool = False) -> Callable[[Callable[[Any]
     def wrap(function: Callable[[Any], T]) -> Callable[[Any], T]:
         tables: list[dict[Any, Any]] = [{}, {}]   # recent, older
         seen: list[dict[Any, Any]] = [{}, {}]     # keys met once (with second_use)
+        first_use_room = maxsize // 32
 
         def lookup(key: Any) -> T:
             found = tables[0].get(key, _MISSING)
@@ -34,7 +37,8 @@ def memoised(maxsize: int, second_use: bool = False) -> Callable[[Callable[[Any]
                 found = tables[1].get(key, _MISSING)
                 if found is _MISSING:
                     found = function(key)
-                    if second_use and key not in seen[0] and key not in seen[1]:
+                    if (second_use and len(tables[0]) >= first_use_room
+                            and key not in seen[0] and key not in seen[1]):
                         remember(seen, key, None, maxsize)
                         return found
                 remember(tables, key, found, maxsize)

@@ -332,8 +332,29 @@ def test_plans_are_kept_in_two_bounded_generations(scope: Scope, ctx: Context) -
     assert eval_text("w=${width}", scope, ctx) == first
 
 
-def test_a_text_used_once_is_not_kept(scope: Scope, ctx: Context) -> None:
-    """A first use plans without keeping (a one-off text holds no memory); the second keeps."""
+@pytest.fixture()
+def recent_plans() -> Any:
+    """Lets a test set the recent generation of plans; the real one is put back after."""
+    saved = RECENT_PLANS[0]
+    yield RECENT_PLANS
+    RECENT_PLANS[0] = saved
+
+
+def test_an_ordinary_document_keeps_its_plans_at_their_first_use(scope: Scope, ctx: Context,
+                                                                 recent_plans: Any) -> None:
+    """While the recent generation has room, a plan is kept at its first use: a run of an
+    ordinary document plans nothing twice."""
+    recent_plans[0] = {}
+    text = "first ${width} use"
+    assert eval_text(text, scope, ctx) == "first 3 use"
+    assert text in RECENT_PLANS[0]
+
+
+def test_in_a_busy_memo_a_text_used_once_is_not_kept(scope: Scope, ctx: Context,
+                                                     recent_plans: Any) -> None:
+    """Once the recent generation holds PLAN_GENERATION / 32 plans, a first use plans without
+    keeping (a chain of one-off texts holds no memory); the second use keeps."""
+    recent_plans[0] = {f"stand-in {n}": _GENERAL for n in range(PLAN_GENERATION // 32)}
     text = "once ${width} only"
     assert eval_text(text, scope, ctx) == "once 3 only"
     assert text not in RECENT_PLANS[0] and text not in RECENT_PLANS[1]

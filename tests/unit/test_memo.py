@@ -115,3 +115,11 @@ def test_weighed_memo_does_not_keep_a_result_heavier_than_the_budget() -> None:
     table.put("big", 3, 101)
     assert table.get("big") is None
     assert table.get("whole") == 2 and table.get("small") == 1
+
+
+def test_with_second_use_an_empty_memo_keeps_results_at_their_first_use() -> None:
+    """Below maxsize / 32 results in the recent generation, nothing is made twice."""
+    square, calls = counting(64, second_use=True)   # room for 2 results at their first use
+    for n in (1, 2, 3, 1, 2, 3, 3):
+        square(n)
+    assert calls == [1, 2, 3, 3]   # 3 came when the room was taken: kept from its second use
