@@ -69,7 +69,7 @@ def _joined(pieces: list[str], ctx: Any) -> str:
 
 
 _GENERAL = object()   # a plan: evaluate token by token (nested $, $(...), invalid text)
-PLAN_GENERATION = 32768   # plans kept per generation (memo.memoised), from a text's second use on
+PLAN_GENERATION = 32768   # plans kept per generation (memo.memoised, with its second-use rule)
 
 
 @memoised(PLAN_GENERATION, second_use=True)
@@ -79,9 +79,9 @@ def plan_of(text: str) -> Any:
     A tuple (compiled, token) for a lone expression, a list of strings and such tuples for a
     mix, or _GENERAL. Only texts whose expressions compile get a plan, so errors (which the
     general path reports) are unchanged. A plan depends on the text alone, so plans are shared
-    by every expansion in the process, like the compiled expressions they hold, and kept from a
-    text's second use on: a first run keeps no plan of a one-off text (bounded peak memory),
-    and a repeated run finds even long chains of one-off properties planned.
+    by every expansion in the process, like the compiled expressions they hold. Once the memo
+    is busy, a plan is kept only from its text's second use on (memo.memoised): a long chain of
+    one-off properties holds no plans in its first run, and its repeated runs find it planned.
     """
     tokens = lex(text)
     parts: list[Any] = []
