@@ -75,8 +75,9 @@ def _shared(_: None) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any], fr
     direct = {name: getattr(builtins, name) for name in DIRECT_BUILTINS}
     python["round"] = direct["round"] = checked_round
     math_names = checked_math()
+    # python.sorted and xacro.dotify are added per run, but are these same objects
     ids = frozenset(id(v) for v in (*python.values(), *direct.values(), *math_names.values(),
-                                    sorted, checked_round, YamlDict) if callable(v))
+                                    sorted, YamlDict) if callable(v))
     return python, direct, math_names, ids
 
 
