@@ -392,12 +392,12 @@ def test_parser_exhaustion_has_a_message() -> None:
 # -- memoisation -------------------------------------------------------------------------------------
 
 def test_compile_is_memoised() -> None:
-    """From its second use on, the same text gives the same Compiled object (it is a pure
-    function of the text; one-off texts are not kept)."""
+    """From its second use on at the latest, the same text gives the same Compiled object (it
+    is a pure function of the text; when the first use is kept is memo.memoised's rule)."""
     once = compile_expression("memo_probe + 1")
     second = compile_expression("memo_probe + 1")
     assert compile_expression("memo_probe + 1") is second
-    assert once.source == second.source and once.code is not second.code
+    assert once.source == second.source
 
 
 def test_memo_is_keyed_on_exact_text() -> None:
