@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import os
 import sys
 
@@ -518,9 +519,16 @@ def command(entry: Callable[[], int], argv: Sequence[str]) -> None:
     An expansion exits without tearing the interpreter down: freeing every object of a big
     document one by one, then every module, costs more than some whole expansions (about
     15 ms for PR2). Its output is flushed first; the tools (view runs threads) exit normally.
+
+    An expansion also runs without the cyclic garbage collector: the expansion itself pauses
+    it anyway (api.run_deep), and its passes over the objects of the modules being imported
+    cost about 1 ms of a 50 ms command. Nothing is left to collect before the process ends.
     """
+    tool = bool(argv) and argv[0] in SUBCOMMANDS
+    if not tool:
+        gc.disable()
     code = entry()
-    if argv and argv[0] in SUBCOMMANDS:
+    if tool:
         sys.exit(code)
     try:
         sys.stdout.flush()

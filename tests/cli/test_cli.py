@@ -172,6 +172,17 @@ def test_the_tools_exit_normally(project: Path) -> None:
     assert "EXIT normal" in result.stderr
 
 
+@pytest.mark.parametrize("script, args, expected", [
+    (XACRO, ["good.xacro"], "EXIT fast False"), (XACROKIT, ["expand", "good.xacro"], "EXIT fast False"),
+    (XACRO, ["missing.xacro"], "EXIT fast False"), (XACROKIT, ["info", "good.xacro"], "EXIT normal True")])
+def test_an_expansion_runs_without_the_cyclic_collector(project: Path, script: Path, args: list[str],
+                                                        expected: str) -> None:
+    """An expansion command never runs the cyclic garbage collector (its passes over the
+    modules being imported are ~2% of a command); the tools keep it."""
+    result = run_script_reporting(script, args, project, "__import__('gc').isenabled()")
+    assert expected in result.stderr, result.stderr
+
+
 @needs_reference
 @pytest.mark.parametrize("command", COMMANDS)
 @pytest.mark.parametrize("file", ["good.xacro", "proj/urdf/main.xacro"])
