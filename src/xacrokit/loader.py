@@ -124,7 +124,7 @@ class _Builder:
         parser = expat.ParserCreate(namespace_separator=" ")
         parser.namespace_prefixes = True
         parser.buffer_text = True
-        parser.ordered_attributes = True
+        parser.ordered_attributes = False   # a dict, in document order, made by expat's module in C
         parser.specified_attributes = True
         self.parser = parser
         self._install(parser)
@@ -137,16 +137,18 @@ class _Builder:
         qualified: dict[str, str] = {}
         spaces: dict[str, Text] = {}   # indentation text -> its shared node
 
-        def start(name: str, attributes: list[str]) -> None:
-            attrs: dict[str, str] = {}
-            if pending_ns:
-                for prefix, uri in pending_ns:
-                    attrs["xmlns:" + prefix if prefix else "xmlns"] = uri or ""
+        def start(name: str, attributes: dict[str, str]) -> None:
+            attrs = attributes
+            for key in attributes:
+                if " " in key:   # a prefixed name, as expat's 'uri local prefix': rebuilt, in order
+                    attrs = {(k if " " not in k else _qualified(k)): v for k, v in attributes.items()}
+                    break
+            if pending_ns:   # the namespace declarations come first, as in minidom
+                declared = {("xmlns:" + prefix if prefix else "xmlns"): uri or ""
+                            for prefix, uri in pending_ns}
                 pending_ns.clear()
-            if attributes:   # [name, value, name, value, ...]
-                values = iter(attributes)
-                for key in values:
-                    attrs[key if " " not in key else _qualified(key)] = next(values)
+                declared.update(attrs)
+                attrs = declared
             if " " in name:   # expat's 'uri local prefix' (the same string object each time)
                 name = qualified.get(name) or qualified.setdefault(name, _qualified(name))
             element = Element(name, attrs, [],
