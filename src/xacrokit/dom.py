@@ -24,7 +24,7 @@ class Element:
     produced an output element (None for source elements and for top-level output).
     """
 
-    __slots__ = ("tag", "attrs", "children", "pos", "frame", "static")
+    __slots__ = ("tag", "attrs", "children", "pos", "frame", "static", "build")
     kind = ELEMENT
 
     def __init__(self, tag: str, attrs: dict[str, Any] | None = None,
@@ -38,6 +38,10 @@ class Element:
         # the expander's note: None (not looked at yet), False (attributes need evaluating),
         # or the attributes themselves when they are copied as they are
         self.static: Any = None
+        # the expander's other note (subtree.py), for parsed elements only: how often the
+        # subtree was expanded (an int; the loader starts it at 0), then its compiled
+        # (build, elements) or False; False for every element made otherwise
+        self.build: Any = False
 
     def elements(self) -> list[Element]:
         return [c for c in self.children if c.kind == ELEMENT]

@@ -20,6 +20,7 @@ from .macros import Macro
 from .source import Frame, Pos
 from .symbols import Scope, boolean, literal
 from .interpolate import RECENT_PLANS, eval_text, evaluate_compiled
+from . import subtree
 
 XACRO = "xacro:"
 _SEQUENCES = (list, tuple)
@@ -139,6 +140,7 @@ class Expander:
         eval_comments = False
         last = len(nodes) - 1
         handlers = HANDLERS
+        hot = subtree.HOT
         for index, node in enumerate(nodes):
             kind = node.kind
             if kind == ELEMENT:
@@ -147,6 +149,21 @@ class Expander:
                 if tag.startswith(XACRO):
                     handler = handlers.get(tag, Expander.call_macro)
                     handler(self, node, container, macros, symbols, index < last)
+                    continue
+                build = node.build
+                if type(build) is not tuple:
+                    if build is False or build < hot:   # not compiled: walked
+                        if build is not False:   # a source element: its uses are counted
+                            node.build = build + 1
+                        out.append(self.eval_element(node, macros, symbols))
+                        continue
+                    build = node.build = subtree.compile_subtree(node)   # hot: compiled, if plain
+                    if build is False:
+                        out.append(self.eval_element(node, macros, symbols))
+                        continue
+                # a plain subtree, compiled (subtree.py); the walk reports the element limit
+                if ctx.elements + build[1] <= ctx.options.max_elements:
+                    out.append(build[0](self, symbols, ctx))
                 else:
                     out.append(self.eval_element(node, macros, symbols))
             elif kind == TEXT:

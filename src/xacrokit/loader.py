@@ -153,6 +153,7 @@ class _Builder:
                 name = qualified.get(name) or qualified.setdefault(name, _qualified(name))
             element = Element(name, attrs, [],
                               Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1))
+            element.build = 0   # a source element: the expander may compile its subtree (subtree.py)
             stack[-1].append(element)
             if len(stack) == 1 and self.root is None:
                 self.root = element

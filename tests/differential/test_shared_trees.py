@@ -1,10 +1,11 @@
-"""Parsed trees are shared between expansions: no case may change one, and a second run gives the same result.
+"""Parsed trees are shared between expansions: no case may change one, and later runs give the same result.
 
 loader.parse_shared hands every expansion in a process the same tree for the same file name
 and text. That is only right if expanding never changes a source tree, on any path (success,
 warnings or errors). Every differential, golden and corpus case runs twice in-process:
 the trees parsed by the first run must be exactly as they were parsed, and the second run,
-which reuses them, must print the same output and the same messages.
+which reuses them, must print the same output and the same messages. A third run compiles every
+plain subtree at its first use (subtree.py, normally after HOT uses) and must say the same too.
 """
 
 from __future__ import annotations
@@ -18,13 +19,14 @@ from differential.test_cases import case_spec, discover, load_case, CASES
 from golden.test_golden import CASES as GOLDEN_CASES, args_of, entry_of
 from support.corpus import Robot, robots
 from support.runs import CORPUS, clean_env, run_ours
-from xacrokit import loader
+from xacrokit import loader, subtree
 from xacrokit.dom import Element
 from xacrokit.memo import WeighedMemo
 from xacrokit.source import Pos
 
-# Element.static is the expander's note of what the attributes are, filled in on first use.
-EXPANDER_NOTES = {"static"}
+# Element.static and Element.build are the expander's notes (what the attributes are; how often
+# the subtree was expanded, then its compiled form), filled in as it goes.
+EXPANDER_NOTES = {"static", "build"}
 
 
 def snapshot(node: Any) -> Any:
@@ -62,6 +64,8 @@ def recorded(monkeypatch: pytest.MonkeyPatch) -> list[tuple[Any, Any]]:
 
 
 def check_twice(argv: list[str], cwd: Path, env: dict[str, str], trees: list[tuple[Any, Any]]) -> None:
+    """Run three times: walked, walked again on the shared trees, and with every plain
+    subtree compiled at its next use (subtree.py); all three say exactly the same."""
     first = run_ours(argv, cwd, env)
     for document, before in trees:
         assert snapshot(document) == before, f"expanding changed the tree of {document.source.path}"
@@ -69,6 +73,12 @@ def check_twice(argv: list[str], cwd: Path, env: dict[str, str], trees: list[tup
     second = run_ours(argv, cwd, env)
     assert len(trees) == parsed, "the second run parsed again instead of sharing the trees"
     assert (second.returncode, second.stdout, second.stderr) == (first.returncode, first.stdout, first.stderr)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(subtree, "HOT", 0)
+        third = run_ours(argv, cwd, env)
+    for document, before in trees:
+        assert snapshot(document) == before, f"compiling changed the tree of {document.source.path}"
+    assert (third.returncode, third.stdout, third.stderr) == (first.returncode, first.stdout, first.stderr)
 
 
 IN_PROCESS = [c for c in discover() if not case_spec(c).get("process")]

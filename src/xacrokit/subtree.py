@@ -1,0 +1,186 @@
+"""Plain source subtrees expanded often, compiled into Python functions that build their output.
+
+A plain subtree has no xacro tag and no comment that turns comment evaluation on: expanding it
+evaluates the attributes and texts that hold `$` and copies everything else. The expander walks
+such a subtree node by node. Once a subtree has been expanded HOT times (parsed trees are shared
+by the expansions of a process, so the count goes on across runs), it is compiled into one
+straight-line function doing the same steps in the same order: the same evaluations, counts,
+limit checks, positions and errors, without the walk's dispatch.
+
+The generated source holds no text of the document: every tag, attribute, value, node and
+position is a constant handed to the function, so nothing a file contains becomes code.
+"""
+
+from __future__ import annotations
+
+TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
+if TYPE_CHECKING:
+    from typing import Any, Callable
+
+from .dom import CDATA, COMMENT, ELEMENT, PI, TEXT, Element, Text
+from .errors import XacroError
+from .interpolate import eval_text
+from .memo import memoised
+
+XACRO = "xacro:"
+HOT = 16          # expansions of a subtree before it is compiled (compiling costs ~20)
+MAX_NODES = 400    # bigger plain subtrees are left to the walk (bounded code per function)
+MIN_ELEMENTS = 2   # a lone element gains nothing from a function of its own
+
+
+def compile_subtree(node: Element) -> tuple[Callable[..., Element], int] | bool:
+    """(build, number of elements) for a plain subtree worth compiling, else False.
+
+    `build(expander, symbols, ctx)` returns the expanded element, as Expander.eval_element
+    does. The caller checks the element limit first: `build` counts its elements at once.
+    """
+    count = _plain_size(node)
+    if count is None or count[1] < MIN_ELEMENTS:
+        return False
+    writer = _Writer()
+    root = writer.element(node)
+    writer.finish()
+    source = "\n".join([
+        "def _make(K):",
+        f"    ({', '.join(f'k{i}' for i in range(len(writer.constants)))},) = K",
+        "    def build(x, symbols, ctx):",
+        "        frame = ctx.frame",
+        "        policy = ctx.policy",
+        "        quick_types, quick_int = policy.quick_text_types, policy.quick_int",
+        "        max_out = ctx.options.max_output_bytes",
+        f"        ctx.elements += {count[1]}",
+        *("        " + line for line in writer.lines),
+        f"        return {root}",
+        "    return build",
+    ])
+    return _factory(source)(tuple(writer.constants)), count[1]
+
+
+@memoised(1024)
+def _factory(source: str) -> Callable[[tuple], Callable[..., Element]]:
+    """The compiled `_make` of a generated source. The source depends only on the subtree's
+    shape (its constants are passed in), so subtrees of one shape share one compilation:
+    compiling is ~6 µs per line, the cost of a few dozen walks of the subtree."""
+    namespace: dict[str, Any] = {"Element": Element, "Text": Text, "XacroError": XacroError,
+                                 "eval_text": eval_text, "str": str, "type": type, "len": len,
+                                 "int": int, "__builtins__": {}}
+    exec(compile(source, "<xacrokit subtree>", "exec"), namespace)   # noqa: S102 - our own code
+    return namespace["_make"]
+
+
+def _plain_size(root: Element) -> tuple[int, int] | None:
+    """(nodes, elements) of a plain subtree; None when it is not plain or too big."""
+    nodes = elements = 0
+    pending = [root]
+    while pending:
+        node = pending.pop()
+        nodes += 1
+        if nodes > MAX_NODES:
+            return None
+        kind = node.kind
+        if kind == ELEMENT:
+            if node.tag.startswith(XACRO):
+                return None
+            elements += 1
+            pending.extend(node.children)
+        elif kind == COMMENT:
+            if "xacro:eval-comments" in node.data:
+                return None
+        elif kind not in (TEXT, CDATA, PI):
+            return None   # a marker (an expanded block), or anything unexpected
+    return nodes, elements
+
+
+class _Writer:
+    """Writes the body of `build`: one element at a time, in document order (attributes first,
+    then children, as Expander.eval_element and expand_children do)."""
+
+    def __init__(self) -> None:
+        self.lines: list[str] = []
+        self.constants: list[Any] = []
+        self.names = 0
+        # ctx.here as the walk leaves it: set before each evaluation, and by every element;
+        # a static element's setting only shows if no later node sets it again
+        self.pending_here: str | None = None
+
+    def constant(self, value: Any) -> str:
+        self.constants.append(value)
+        return f"k{len(self.constants) - 1}"
+
+    def name(self, prefix: str) -> str:
+        self.names += 1
+        return f"{prefix}{self.names}"
+
+    def here(self, pos: str) -> None:
+        self.pending_here = None
+        self.lines.append(f"ctx.here = {pos}")
+
+    def finish(self) -> None:
+        if self.pending_here is not None:
+            self.lines.append(f"ctx.here = {self.pending_here}")
+
+    def element(self, node: Element) -> str:
+        pos = self.constant(node.pos)
+        evaluated = [(name, value) for name, value in node.attrs.items()
+                     if not name.startswith(XACRO) and "$" in value]
+        if evaluated:
+            self.here(pos)
+        else:
+            self.pending_here = pos
+        node_name = self.constant(node) if evaluated else None
+        values: dict[str, str] = {}
+        for name, value in node.attrs.items():
+            if name.startswith(XACRO):
+                continue
+            if "$" in value:
+                values[name] = self.evaluated_attribute(node_name, name, value, pos)
+            else:
+                values[name] = self.constant(value)
+        values.pop("xmlns:xacro", None)
+        attrs = "{" + ", ".join(f"{self.constant(name)}: {code}" for name, code in values.items()) + "}"
+        element, children = self.name("e"), self.name("c")
+        self.lines.append(f"{children} = []")
+        self.lines.append(f"{element} = Element({self.constant(node.tag)}, {attrs}, {children}, {pos}, frame)")
+        for child in node.children:
+            kind = child.kind
+            if kind == ELEMENT:
+                self.lines.append(f"{children}.append({self.element(child)})")
+            elif kind == TEXT and "$" in child.data:
+                self.lines.append(f"{children}.append({self.evaluated_text(child)})")
+            else:
+                self.lines.append(f"{children}.append({self.constant(child)})")
+        return element
+
+    def evaluated_attribute(self, node: str | None, name: str, value: str, pos: str) -> str:
+        """Expander.eval_attributes for one value holding `$`: evaluated, written as text,
+        errors located at the attribute, counted against the output limit."""
+        local = self.name("v")
+        self.lines += [
+            "try:",
+            f"    {local} = eval_text({self.constant(value)}, symbols, ctx)",
+            f"    kind = type({local})",
+            "    if kind is not str:",
+            f"        if kind in quick_types or (kind is int and -quick_int < {local} < quick_int):",
+            f"            {local} = str({local})",
+            "        else:",
+            f"            {local} = ctx.text({local})",
+            "except XacroError as err:",
+            f"    raise x._locate(err, {node}, {self.constant(name)})",
+            f"ctx.output_chars += len({local})",
+            "if ctx.output_chars > max_out:",
+            f"    ctx.count_output(0, {pos})",
+        ]
+        return local
+
+    def evaluated_text(self, node: Text) -> str:
+        """expand_children for a text holding `$`: a new text node, counted, errors located."""
+        local, pos = self.name("t"), self.constant(node.pos)
+        self.here(pos)
+        self.lines += [
+            "try:",
+            f"    {local} = ctx.text(ctx.eval_text({self.constant(node.data)}, symbols))",
+            "except XacroError as err:",
+            f"    raise x._locate_text(err, {self.constant(node)})",
+            f"ctx.count_output(len({local}), {pos})",
+        ]
+        return f"Text({local}, {pos})"
