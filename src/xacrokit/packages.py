@@ -163,24 +163,37 @@ def scan_packages(root: str, depth: int = MAX_SCAN_DEPTH) -> dict[str, str]:
     return found
 
 
+class _NameRead(Exception):
+    """The top-level <name> has ended: the rest of package.xml is not needed."""
+
+
 def package_name(folder: str) -> str | None:
-    """The <name> declared in folder/package.xml (the folder name when it cannot be read)."""
+    """The <name> declared in folder/package.xml (the folder name when it cannot be read).
+
+    Reading stops where the top-level <name> ends (near the top, in practice), so scanning a
+    workspace does not parse every manifest whole; what follows it is not looked at.
+    """
     import pyexpat as expat   # only when a workspace is scanned (xml.parsers.expat re-exports it)
     path = os.path.join(folder, "package.xml")
     parser = expat.ParserCreate()
-    state: dict[str, object] = {"depth": 0, "in_name": False, "name": []}
+    depth = 0
+    in_name = False
+    pieces: list[str] = []
 
     def start(tag: str, attrs: dict) -> None:
-        state["depth"] = int(state["depth"]) + 1   # type: ignore[arg-type]
-        state["in_name"] = tag == "name" and state["depth"] == 2
+        nonlocal depth, in_name
+        depth += 1
+        in_name = tag == "name" and depth == 2
 
     def end(tag: str) -> None:
-        state["depth"] = int(state["depth"]) - 1   # type: ignore[arg-type]
-        state["in_name"] = False
+        nonlocal depth, in_name
+        if in_name:
+            raise _NameRead()
+        depth -= 1
 
     def text(data: str) -> None:
-        if state["in_name"]:
-            state["name"].append(data)   # type: ignore[union-attr]
+        if in_name:
+            pieces.append(data)
 
     parser.StartElementHandler = start
     parser.EndElementHandler = end
@@ -188,7 +201,9 @@ def package_name(folder: str) -> str | None:
     try:
         with open(path, "rb") as handle:
             parser.ParseFile(handle)
+    except _NameRead:
+        pass
     except (OSError, expat.ExpatError):
         return os.path.basename(folder)
-    name = "".join(state["name"]).strip()   # type: ignore[arg-type]
+    name = "".join(pieces).strip()
     return name or os.path.basename(folder)

@@ -301,7 +301,17 @@ def test_package_name_reads_top_level_name_only(tmp_path: Path) -> None:
     assert package_name(str(folder)) == "right"
 
 
-@pytest.mark.parametrize("content", ["<package><name></name></package>", "not xml <<", None])
+def test_package_name_is_read_from_the_top_only(tmp_path: Path) -> None:
+    """Reading stops where the top-level <name> ends: what follows is not looked at (a
+    manifest broken further down still names its package)."""
+    folder = tmp_path / "pkg"
+    folder.mkdir()
+    (folder / "package.xml").write_text("<package>\n  <name>early</name>\n  <version>1</oops>\n")
+    assert package_name(str(folder)) == "early"
+
+
+@pytest.mark.parametrize("content", ["<package><name></name></package>", "not xml <<", None,
+                                     "<package><version>1</oops><name>late</name></package>"])
 def test_package_name_falls_back_to_folder_name(tmp_path: Path, content: str | None) -> None:
     """An empty name, a malformed or missing package.xml give the folder's name."""
     folder = tmp_path / "fallback_pkg"
