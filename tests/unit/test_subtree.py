@@ -9,11 +9,14 @@ import pytest
 
 from xacrokit import loader, subtree
 from xacrokit.api import expand_string
-from xacrokit.dom import Element, Marker, Text
+from xacrokit.dom import Element, Marker
 from xacrokit.errors import XacroError
 from xacrokit.source import SourceFile
 
 NS = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
+# a document calling a macro twice; its body is the test's
+MACRO = f'<robot {NS}><xacro:property name="p" value="0.5"/><xacro:macro name="m" params="i">%s</xacro:macro>' \
+        '<xacro:m i="1"/><xacro:m i="2"/></robot>'
 
 
 def parsed(text: str) -> Element:
@@ -77,11 +80,12 @@ def test_subtrees_of_one_shape_share_one_compilation() -> None:
 
 
 def test_no_text_of_the_document_becomes_code() -> None:
-    """Tags, names and values are constants handed in: the generated source never holds them."""
-    hostile = 'x"); __import__("os").system("echo owned"); ("'
-    node = parsed(f'<r {NS}><a {NS[:0]}n="{hostile.replace(chr(34), "&quot;")}" m="${{1}}">'
-                  f'{hostile}<b/></a></r>')
-    subtree.compile_subtree(node)
+    """Tags, names and values are constants handed in: the generated source never holds them,
+    and text written to look like code comes out as text."""
+    hostile = "x'); __import__('os').system('echo owned'); ('"
+    body = f'<a n="{hostile}" m="${{1}}">{hostile}<b/></a>'
+    output, warnings, error = same_either_way(MACRO % body)
+    assert error is None and output.count("__import__") == 4   # two calls, attribute and text
     sources = [key for table in subtree._factory.tables for key in table]
     assert sources and not any("owned" in source or "__import__" in source for source in sources)
 
@@ -99,10 +103,6 @@ def test_a_source_element_is_compiled_after_hot_uses() -> None:
 
 
 # -- compiled = walked -----------------------------------------------------------------------------
-
-MACRO = f'<robot {NS}><xacro:property name="p" value="0.5"/><xacro:macro name="m" params="i">%s</xacro:macro>' \
-        '<xacro:m i="1"/><xacro:m i="2"/></robot>'
-
 
 @pytest.mark.parametrize("body", [
     '<link name="l_${i}"><inertial><mass value="${i * p}"/></inertial></link>',
