@@ -71,6 +71,21 @@ class Scope(dict):
 
     def __init__(self, parent: Scope | dict | None = None, host: Host | None = None,
                  namespace: bool = False) -> None:
+        if type(parent) is Scope and parent.owners is not None and (host is None or host is parent.host):
+            # the usual case (a macro call's scope): what the general path below does for it
+            host = self.host = parent.host
+            dict.__setitem__(self, "__builtins__", dict.__getitem__(parent, "__builtins__"))
+            self.parent = parent
+            self.has_children = False
+            parent.has_children = True
+            self.root = parent.root
+            self.depth = parent.depth + 1
+            self.owners = parent.owners
+            fills = self.up_fills = host.scope_fills
+            self.up = parent if dict.__len__(parent) > 1 or parent.up_fills != fills else parent.up
+            self.namespace = namespace
+            self.resolving = {}
+            return
         dict.__init__(self)
         # empty builtins, one dict per run: a document that reaches it changes only itself
         owner = host if host is not None else getattr(parent, "host", None)
