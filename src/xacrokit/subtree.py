@@ -23,7 +23,7 @@ from .interpolate import eval_text
 from .memo import memoised
 
 XACRO = "xacro:"
-HOT = 16          # expansions of a subtree before it is compiled (compiling costs ~20)
+HOT = 16           # expansions of a subtree before it is compiled (compiling costs ~20 walks)
 MAX_NODES = 400    # bigger plain subtrees are left to the walk (bounded code per function)
 MIN_ELEMENTS = 2   # a lone element gains nothing from a function of its own
 
