@@ -218,8 +218,8 @@ METHOD = """\
   `xacrokit.api.process_file(path, mappings)`. Both read every input file on every run; xacrokit
   keeps the tree of a file whose name and text are unchanged (`loader.parse_shared`), so its later
   runs skip parsing, as a launch file expanding several descriptions that include the same macro
-  files does; a plain subtree of such a tree (no xacro tag inside) expanded 16 times, in one run
-  or over several, is compiled into one Python function (`subtree.py`). The *1st run* columns are
+  files does; a subtree of such a tree expanded 16 times, in one run or over several, is compiled
+  into one Python function (`subtree.py`). The *1st run* columns are
   the runs without that reuse.
 - **CLI**: `.venv-ref/bin/xacro FILE args` vs `.venv/bin/xacro FILE args` as whole processes (wall time,
   stdout to a pipe), one untimed warm-up each, then alternating; peak RSS from `wait4`.

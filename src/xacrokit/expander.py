@@ -94,8 +94,7 @@ class Expander:
         ctx = self.ctx
         ctx.elements += 1
         if ctx.elements > ctx.options.max_elements:
-            fail(f"the document expands to more than {ctx.options.max_elements} elements",
-                 node.pos, stack=ctx.frame, hint="raise the limit with --max-elements N")
+            self.too_many_elements(node)
         ctx.here = node.pos
         static = node.static
         if static is None:
@@ -134,6 +133,10 @@ class Expander:
         attrs.pop("xmlns:xacro", None)
         return attrs
 
+    def too_many_elements(self, node: Element) -> None:
+        fail(f"the document expands to more than {self.ctx.options.max_elements} elements",
+             node.pos, stack=self.ctx.frame, hint="raise the limit with --max-elements N")
+
     def expand_children(self, nodes: list, container: Element, macros: Scope, symbols: Scope) -> None:
         ctx = self.ctx
         out = container.children
@@ -157,13 +160,14 @@ class Expander:
                             node.build = build + 1
                         out.append(self.eval_element(node, macros, symbols))
                         continue
-                    build = node.build = subtree.compile_subtree(node)   # hot: compiled, if plain
-                    if build is False:
+                    build = node.build = subtree.compile_subtree(node, handlers, Expander.call_macro)
+                    if build is False:   # hot, but not compiled
                         out.append(self.eval_element(node, macros, symbols))
                         continue
-                # a plain subtree, compiled (subtree.py); the walk reports the element limit
+                # a compiled subtree (subtree.py); if it counts its elements at once and
+                # they would cross the limit, the walk reports it at the right element
                 if ctx.elements + build[1] <= ctx.options.max_elements:
-                    out.append(build[0](self, symbols, ctx))
+                    out.append(build[0](self, macros, symbols, ctx))
                 else:
                     out.append(self.eval_element(node, macros, symbols))
             elif kind == TEXT:

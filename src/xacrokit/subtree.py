@@ -1,11 +1,12 @@
-"""Plain source subtrees expanded often, compiled into Python functions that build their output.
+"""Source subtrees expanded often, compiled into Python functions that build their output.
 
-A plain subtree has no xacro tag and no comment that turns comment evaluation on: expanding it
-evaluates the attributes and texts that hold `$` and copies everything else. The expander walks
-such a subtree node by node. Once a subtree has been expanded HOT times (parsed trees are shared
-by the expansions of a process, so the count goes on across runs), it is compiled into one
-straight-line function doing the same steps in the same order: the same evaluations, counts,
-limit checks, positions and errors, without the walk's dispatch.
+The expander walks a subtree node by node: it evaluates the attributes and texts that hold `$`,
+copies everything else, and hands each xacro tag to its handler. Once a subtree has been expanded
+HOT times (parsed trees are shared by the expansions of a process, so the count goes on across
+runs), it is compiled into one straight-line function doing the same steps in the same order:
+the same evaluations, counts, limit checks, positions and errors, and the same handler calls
+for its xacro tags (which are not compiled: a handler does what it does), without the walk's
+dispatch. A subtree with a comment that turns comment evaluation on is left to the walk.
 
 The generated source holds no text of the document: every tag, attribute, value, node and
 position is a constant handed to the function, so nothing a file contains becomes code.
@@ -28,32 +29,38 @@ MAX_NODES = 400    # bigger plain subtrees are left to the walk (bounded code pe
 MIN_ELEMENTS = 2   # a lone element gains nothing from a function of its own
 
 
-def compile_subtree(node: Element) -> tuple[Callable[..., Element], int] | bool:
-    """(build, number of elements) for a plain subtree worth compiling, else False.
+def compile_subtree(node: Element, handlers: dict[str, Callable[..., None]],
+                    call_macro: Callable[..., None]) -> tuple[Callable[..., Element], int] | bool:
+    """(build, elements to count first) for a subtree worth compiling, else False.
 
-    `build(expander, symbols, ctx)` returns the expanded element, as Expander.eval_element
-    does. The caller checks the element limit first: `build` counts its elements at once.
+    `build(expander, macros, symbols, ctx)` returns the expanded element, as
+    Expander.eval_element does; a xacro tag inside goes to `handlers.get(tag, call_macro)`.
+    Without xacro tags, `build` counts its elements at once and the caller checks the element
+    limit first; with them, each element is counted and checked where the walk does it (a
+    handler in between makes elements too), and the number returned is 0.
     """
-    count = _plain_size(node)
-    if count is None or count[1] < MIN_ELEMENTS:
+    size = _size(node)
+    if size is None or size[1] < MIN_ELEMENTS:
         return False
-    writer = _Writer()
+    nodes, elements, tags = size
+    writer = _Writer(handlers, call_macro, count_each=tags > 0)
     root = writer.element(node)
     writer.finish()
     source = "\n".join([
         "def _make(K):",
         f"    ({', '.join(f'k{i}' for i in range(len(writer.constants)))},) = K",
-        "    def build(x, symbols, ctx):",
+        "    def build(x, macros, symbols, ctx):",
         "        frame = ctx.frame",
         "        policy = ctx.policy",
         "        quick_types, quick_int = policy.quick_text_types, policy.quick_int",
         "        max_out = ctx.options.max_output_bytes",
-        f"        ctx.elements += {count[1]}",
+        "        max_elements = ctx.options.max_elements",
+        *([] if tags else [f"        ctx.elements += {elements}"]),
         *("        " + line for line in writer.lines),
         f"        return {root}",
         "    return build",
     ])
-    return _factory(source)(tuple(writer.constants)), count[1]
+    return _factory(source)(tuple(writer.constants)), 0 if tags else elements
 
 
 @memoised(1024)
@@ -68,9 +75,10 @@ def _factory(source: str) -> Callable[[tuple], Callable[..., Element]]:
     return namespace["_make"]
 
 
-def _plain_size(root: Element) -> tuple[int, int] | None:
-    """(nodes, elements) of a plain subtree; None when it is not plain or too big."""
-    nodes = elements = 0
+def _size(root: Element) -> tuple[int, int, int] | None:
+    """(nodes, elements, xacro tags) of a subtree the compiled form can build (xacro tags are
+    not looked into: their handlers expand them); None when it cannot, or is too big."""
+    nodes = elements = tags = 0
     pending = [root]
     while pending:
         node = pending.pop()
@@ -80,7 +88,8 @@ def _plain_size(root: Element) -> tuple[int, int] | None:
         kind = node.kind
         if kind == ELEMENT:
             if node.tag.startswith(XACRO):
-                return None
+                tags += 1
+                continue
             elements += 1
             pending.extend(node.children)
         elif kind == COMMENT:
@@ -88,19 +97,24 @@ def _plain_size(root: Element) -> tuple[int, int] | None:
                 return None
         elif kind not in (TEXT, CDATA, PI):
             return None   # a marker (an expanded block), or anything unexpected
-    return nodes, elements
+    return nodes, elements, tags
 
 
 class _Writer:
     """Writes the body of `build`: one element at a time, in document order (attributes first,
     then children, as Expander.eval_element and expand_children do)."""
 
-    def __init__(self) -> None:
+    def __init__(self, handlers: dict[str, Callable[..., None]], call_macro: Callable[..., None],
+                 count_each: bool) -> None:
         self.lines: list[str] = []
         self.constants: list[Any] = []
         self.names = 0
+        self.handlers = handlers
+        self.call_macro = call_macro
+        self.count_each = count_each
         # ctx.here as the walk leaves it: set before each evaluation, and by every element;
-        # a static element's setting only shows if no later node sets it again
+        # a static element's setting only shows if no later node sets it again before a
+        # handler or the end could see it
         self.pending_here: str | None = None
 
     def constant(self, value: Any) -> str:
@@ -118,9 +132,13 @@ class _Writer:
     def finish(self) -> None:
         if self.pending_here is not None:
             self.lines.append(f"ctx.here = {self.pending_here}")
+            self.pending_here = None
 
     def element(self, node: Element) -> str:
         pos = self.constant(node.pos)
+        if self.count_each:   # Expander.eval_attributes' count and check, in its place
+            self.lines += ["ctx.elements += 1", "if ctx.elements > max_elements:",
+                           f"    x.too_many_elements({self.constant(node)})"]
         evaluated = [(name, value) for name, value in node.attrs.items()
                      if not name.startswith(XACRO) and "$" in value]
         if evaluated:
@@ -141,9 +159,15 @@ class _Writer:
         element, children = self.name("e"), self.name("c")
         self.lines.append(f"{children} = []")
         self.lines.append(f"{element} = Element({self.constant(node.tag)}, {attrs}, {children}, {pos}, frame)")
-        for child in node.children:
+        last = len(node.children) - 1
+        for index, child in enumerate(node.children):
             kind = child.kind
-            if kind == ELEMENT:
+            if kind == ELEMENT and child.tag.startswith(XACRO):
+                self.finish()   # the handler sees ctx.here as the walk would leave it
+                handler = self.constant(self.handlers.get(child.tag, self.call_macro))
+                self.lines.append(f"{handler}(x, {self.constant(child)}, {element}, macros, symbols, "
+                                  f"{index < last})")
+            elif kind == ELEMENT:
                 self.lines.append(f"{children}.append({self.element(child)})")
             elif kind == TEXT and "$" in child.data:
                 self.lines.append(f"{children}.append({self.evaluated_text(child)})")

@@ -11,6 +11,7 @@ from xacrokit import loader, subtree
 from xacrokit.api import expand_string
 from xacrokit.dom import Element, Marker
 from xacrokit.errors import XacroError
+from xacrokit.expander import HANDLERS, Expander
 from xacrokit.source import SourceFile
 
 NS = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
@@ -22,6 +23,10 @@ MACRO = f'<robot {NS}><xacro:property name="p" value="0.5"/><xacro:macro name="m
 def parsed(text: str) -> Element:
     """The root's first element child of a freshly parsed document."""
     return loader.parse_source(SourceFile("t.xacro", text)).root.elements()[0]
+
+
+def compiled(node: Element) -> Any:
+    return subtree.compile_subtree(node, HANDLERS, Expander.call_macro)
 
 
 def expanded(text: str, hot: int, **options: Any) -> tuple[str, list[str], str | None]:
@@ -48,19 +53,26 @@ def same_either_way(text: str, **options: Any) -> tuple[str, list[str], str | No
 
 # -- which subtrees -------------------------------------------------------------------------------
 
-def test_a_plain_subtree_is_compiled() -> None:
-    built = subtree.compile_subtree(parsed(f'<r {NS}><a x="${{1}}"><b/>t<!-- c --></a></r>'))
+def test_a_plain_subtree_is_compiled_and_counts_its_elements_at_once() -> None:
+    built = compiled(parsed(f'<r {NS}><a x="${{1}}"><b/>t<!-- c --></a></r>'))
     assert isinstance(built, tuple) and built[1] == 2
 
 
+def test_a_subtree_with_xacro_tags_is_compiled_and_counts_each_element() -> None:
+    """Its xacro tags go to their handlers, which make elements too: each element is counted
+    where the walk counts it, so the caller has nothing to check first."""
+    built = compiled(parsed(f'<r {NS}><a><xacro:if value="1"><q/></xacro:if><b/></a></r>'))
+    assert isinstance(built, tuple) and built[1] == 0
+
+
 @pytest.mark.parametrize("text", [
-    f'<r {NS}><a><xacro:if value="1"><b/></xacro:if></a></r>',     # a xacro tag inside
+    f'<r {NS}><a><xacro:if value="1"><b/></xacro:if></a></r>',     # one element of its own
     f'<r {NS}><a><!-- xacro:eval-comments --><b/></a></r>',         # comment evaluation switched
     f'<r {NS}><a x="1"/></r>',                                     # a lone element
     f'<r {NS}><a>{"<b/>" * subtree.MAX_NODES}</a></r>',             # too big
 ])
 def test_other_subtrees_are_left_to_the_walk(text: str) -> None:
-    assert subtree.compile_subtree(parsed(text)) is False
+    assert compiled(parsed(text)) is False
 
 
 def test_an_expanded_block_is_never_compiled() -> None:
@@ -69,12 +81,12 @@ def test_an_expanded_block_is_never_compiled() -> None:
     assert Element("a").build is False
     block = Element("a", {}, [Element("b"), Marker()])
     block.build = 0
-    assert subtree.compile_subtree(block) is False
+    assert compiled(block) is False
 
 
 def test_subtrees_of_one_shape_share_one_compilation() -> None:
-    first = subtree.compile_subtree(parsed(f'<r {NS}><a n="${{x}}"><b v="1"/></a></r>'))
-    second = subtree.compile_subtree(parsed(f'<r {NS}><q m="k_${{y}}"><z w="2"/></q></r>'))
+    first = compiled(parsed(f'<r {NS}><a n="${{x}}"><b v="1"/></a></r>'))
+    second = compiled(parsed(f'<r {NS}><q m="k_${{y}}"><z w="2"/></q></r>'))
     assert isinstance(first, tuple) and isinstance(second, tuple)
     assert first[0].__code__ is second[0].__code__
 
@@ -103,6 +115,45 @@ def test_a_source_element_is_compiled_after_hot_uses() -> None:
 
 
 # -- compiled = walked -----------------------------------------------------------------------------
+
+WITH_TAGS = (f'<robot {NS}><xacro:property name="p" value="0.5"/>'
+             '<xacro:macro name="mat" params="c"><material name="m_${c}"><color rgba="${c} 0 0 1"/>'
+             '</material></xacro:macro>'
+             '<xacro:macro name="m" params="i *blk">%s</xacro:macro>'
+             '<xacro:m i="1"><given v="1"/></xacro:m><!-- between --><xacro:m i="2"><given v="2"/></xacro:m>'
+             '</robot>')
+
+
+@pytest.mark.parametrize("body", [
+    '<link name="l_${i}"><visual><xacro:mat c="${i}"/><origin xyz="${i} 0 0"/></visual>'
+    '<!-- dropped before the tag --><xacro:if value="${i == 1}"><one/></xacro:if><tail/></link>',
+    '<a><xacro:attribute name="z" value="${i}"/><b w="${p}"/></a>',
+    '<a><!-- c --><xacro:property name="q" value="${i * 2}"/><b v="${q}"/>\n<c/></a>',
+    '<a><b/><xacro:insert_block name="blk"/><c v="${i}"/></a>',
+    '<a><xacro:element xacro:name="dyn_${i}" k="${i}"><in/></xacro:element><b/></a>',
+    '<a><b/><xacro:unless value="${i == 1}"><xacro:mat c="9"/></xacro:unless>t ${i}<c/></a>',
+    '<a>\n  <!-- kept -->\n  <b/>\n  <!-- gone -->\n  <xacro:mat c="${i}"/>\n  <c/>\n</a>',
+])
+def test_compiled_output_with_xacro_tags_is_the_walks(body: str) -> None:
+    output, warnings, error = same_either_way(WITH_TAGS % body)
+    assert error is None and output.count("<") > 6
+
+
+@pytest.mark.parametrize("body", [
+    '<a><b/><xacro:mat c="${nope}"/><c/></a>',          # an error inside a handler
+    '<a><b/><xacro:nomacro/><c/></a>',                 # an unknown macro
+    '<a><xacro:if value="${i}" bad="1"><b/></xacro:if><c v="${missing}"/></a>',
+])
+def test_compiled_errors_with_xacro_tags_are_the_walks(body: str) -> None:
+    output, warnings, error = same_either_way(WITH_TAGS % body)
+    assert error is not None
+
+
+def test_element_limit_with_a_handler_inside_is_reported_at_the_same_element() -> None:
+    text = WITH_TAGS % '<a><b/><xacro:mat c="${i}"/><c/><d/></a>'
+    errors = {same_either_way(text, max_elements=limit)[2] for limit in range(1, 20)}
+    assert len(errors) > 4   # failing at many different elements, each the same either way
+
 
 @pytest.mark.parametrize("body", [
     '<link name="l_${i}"><inertial><mass value="${i * p}"/></inertial></link>',
@@ -172,6 +223,8 @@ def test_the_position_left_for_later_messages_is_the_walks() -> None:
             Expander(ctx).expand_document(document)
         return (ctx.here.line, ctx.here.col)
 
-    for body in ('<a v="${1}"><b/><c/></a>', '<a><b v="${1}"/>t ${2}</a>', '<a><b>${1}</b><c/></a>'):
+    for body in ('<a v="${1}"><b/><c/></a>', '<a><b v="${1}"/>t ${2}</a>', '<a><b>${1}</b><c/></a>',
+                 '<a><b/><xacro:property name="q" value="1"/><c/></a>',
+                 '<a><b/><c/><xacro:property name="q" value="1"/></a>'):
         text = f'<robot {NS}>{body}</robot>'
         assert position_after(text, 0) == position_after(text, 10**9)
