@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import os
-import sys
-import gc
-import _thread   # not threading: its import is a measurable part of start-up
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable, Mapping
 
 from .context import UNTRUSTED_LIMITS, Context, Options
+from .deepstack import _deep, run_deep, run_here_begin, run_here_end   # noqa: F401 - _deep: tools
 from .dom import Document
 from .errors import Diagnostic, InternalError, XacroError, fail
 from .expander import Expander
@@ -114,106 +112,73 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
             packages: Mapping[str, Any] | None, options: Options,
             on_warning: Callable[[Diagnostic], None] | None, opened: str | None,
             observer: Any = None) -> Result:
-    diagnostics: list[Diagnostic] = []
+    explicit = {k: os.fspath(v) for k, v in (packages or {}).items()}
+    # An expansion is tried in the caller's thread first (deepstack.run_here_begin): it is
+    # faster there. Its messages are held back, and if it fails in any way (a RecursionError
+    # may have become any error), it is done again on a big stack, whose outcome is the one
+    # reported. Runs watched by an observer go to the big stack at once (it would see both).
+    if observer is None and run_here_begin():
+        held: list[Diagnostic] = []
+        recorded = options.record.state() if options.record is not None else None
+        try:
+            result: Result | None = _attempt(source, name, mappings, explicit, options, held.append,
+                                             opened, None, here=True)
+        except Exception:   # noqa: BLE001 - the run on a big stack says what it is
+            result = None
+        finally:
+            run_here_end()
+        if result is not None:
+            if on_warning is not None:
+                for diagnostic in held:
+                    on_warning(diagnostic)
+            return result
+        if recorded is not None:
+            options.record.rewind(recorded)   # what the failed try read is read again
 
     def report(diagnostic: Diagnostic) -> None:
-        diagnostics.append(diagnostic)
         if on_warning is not None:
             on_warning(diagnostic)
 
-    explicit = {k: os.fspath(v) for k, v in (packages or {}).items()}
+    return _attempt(source, name, mappings, explicit, options, report, opened, observer, here=False)
+
+
+def _attempt(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | None,
+             explicit: dict[str, str], options: Options, report: Callable[[Diagnostic], None],
+             opened: str | None, observer: Any, here: bool) -> Result:
+    """One expansion: in this thread (`here`), or on a big stack (deepstack.run_deep)."""
+    diagnostics: list[Diagnostic] = []
+
+    def collect(diagnostic: Diagnostic) -> None:
+        diagnostics.append(diagnostic)
+        report(diagnostic)
+
     # Untrusted: $(find) answers only from the explicit --package maps.
     resolver = PackageResolver(explicit, options.environ, opened if options.trusted else None,
                                use_environment=options.trusted)
-    ctx = Context(options, mappings, resolver, report, opened)
+    ctx = Context(options, mappings, resolver, collect, opened)
     if observer is not None:
         ctx.observe(observer)
     ctx.filestack.append(name)
-    try:
-        def parse_and_expand() -> Document:
-            document = parse_shared(source)
-            ctx.documents[opened or "<string>"] = document
-            return Expander(ctx).expand_document(document)
-        expanded = run_deep(parse_and_expand)
-    except RecursionError:
-        fail("the document is nested too deeply to process", ctx.here, stack=ctx.frame,
-             hint="a macro or include probably recurses without end")
-    except XacroError:
-        raise
-    except Exception as exc:   # a bug of ours: say where we were, never a bare traceback
-        raise InternalError(exc, ctx.here, ctx.frame) from exc
+
+    def parse_and_expand() -> Document:
+        document = parse_shared(source)
+        ctx.documents[opened or "<string>"] = document
+        return Expander(ctx).expand_document(document)
+
+    if here:
+        expanded = parse_and_expand()
+    else:
+        try:
+            expanded = run_deep(parse_and_expand)
+        except RecursionError:
+            fail("the document is nested too deeply to process", ctx.here, stack=ctx.frame,
+                 hint="a macro or include probably recurses without end")
+        except XacroError:
+            raise
+        except Exception as exc:   # a bug of ours: say where we were, never a bare traceback
+            raise InternalError(exc, ctx.here, ctx.frame) from exc
     expanded.children[0:0] = banner(name if name is not None else "<string>")
     return Result(expanded, name or "<string>", ctx, diagnostics)
-
-
-STACK_BYTES = 512 * 1024 * 1024   # address space only; pages are used as deep recursion needs them
-RECURSION_LIMIT = 2_000_000
-_deep = _thread._local()
-# Python's recursion limit and the garbage collector's switch are settings of the whole process;
-# they are changed while at least one expansion runs and put back when the last one ends (the
-# only shared state we keep).
-_limit_lock = _thread.allocate_lock()
-_limit_holders: list[int] = [0, 0, 0]   # active expansions, the limit to restore, gc was on
-
-
-def run_deep(function: Callable[..., Any], *args: Any) -> Any:
-    """Run `function` where deep recursion is safe: a thread with a big stack and a high limit.
-
-    Deeply recursive macros and long chains of lazy properties recurse in Python and, through
-    `eval`, in C; the main thread's stack would overflow long before our own limits apply.
-    """
-    if getattr(_deep, "active", False):
-        return function(*args)
-    outcome: dict[str, Any] = {}
-    done = _thread.allocate_lock()
-    done.acquire()
-
-    def target() -> None:
-        _deep.active = True
-        try:
-            outcome["value"] = function(*args)
-        except BaseException as exc:   # handed to the calling thread below
-            outcome["error"] = exc
-        finally:
-            done.release()
-
-    _raise_recursion_limit()
-    try:
-        previous = _thread.stack_size()
-        _thread.stack_size(STACK_BYTES)
-        try:
-            _thread.start_new_thread(target, ())
-        finally:
-            _thread.stack_size(previous)
-        done.acquire()
-    finally:
-        _restore_recursion_limit()
-    if "error" in outcome:
-        raise outcome["error"]
-    return outcome["value"]
-
-
-def _raise_recursion_limit() -> None:
-    with _limit_lock:
-        if _limit_holders[0] == 0:
-            _limit_holders[1] = sys.getrecursionlimit()
-            sys.setrecursionlimit(max(RECURSION_LIMIT, _limit_holders[1]))
-            # The cyclic garbage collector is paused too: an expansion allocates many small
-            # objects that stay alive, and each full collection walks them all again (the
-            # cost grows with the square of the document). Reference counting still frees
-            # everything that is not a cycle.
-            _limit_holders[2] = gc.isenabled()
-            gc.disable()
-        _limit_holders[0] += 1
-
-
-def _restore_recursion_limit() -> None:
-    with _limit_lock:
-        _limit_holders[0] -= 1
-        if _limit_holders[0] == 0:
-            sys.setrecursionlimit(_limit_holders[1])
-            if _limit_holders[2]:
-                gc.enable()
 
 
 __all__ = ["Result", "expand_file", "expand_string", "process_file", "process_string",

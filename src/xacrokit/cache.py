@@ -55,6 +55,14 @@ class Record:
     def read(self, path: str, data: bytes) -> None:
         self.files.setdefault(path, digest(data))
 
+    def state(self) -> tuple[dict, dict, dict]:
+        """What has been recorded so far, to go back to (see rewind)."""
+        return dict(self.files), dict(self.globs), dict(self.packages)
+
+    def rewind(self, state: tuple[dict, dict, dict]) -> None:
+        """Forget what was recorded since `state` (an expansion is about to be done again)."""
+        self.files, self.globs, self.packages = (dict(part) for part in state)
+
 
 class Cache:
     """A folder of entries."""

@@ -521,7 +521,7 @@ def command(entry: Callable[[], int], argv: Sequence[str]) -> None:
     15 ms for PR2). Its output is flushed first; the tools (view runs threads) exit normally.
 
     An expansion also runs without the cyclic garbage collector: the expansion itself pauses
-    it anyway (api.run_deep), and its passes over the objects of the modules being imported
+    it anyway (deepstack), and its passes over the objects of the modules being imported
     cost about 1 ms of a 50 ms command. Nothing is left to collect before the process ends.
     """
     tool = bool(argv) and argv[0] in SUBCOMMANDS
