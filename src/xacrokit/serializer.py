@@ -110,6 +110,15 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                     if "&" in value or "<" in value or '"' in value or ">" in value:
                         value = escape(value)
                     start = f'{inner}<{tag} {name}="{value}"'
+            elif len(attrs) == 2:   # the next most common (xyz and rpy), sorted by hand
+                (first, one), (second, two) = attrs.items()
+                if second < first:
+                    first, one, second, two = second, two, first, one
+                if "&" in one or "<" in one or '"' in one or ">" in one:
+                    one = escape(one)
+                if "&" in two or "<" in two or '"' in two or ">" in two:
+                    two = escape(two)
+                start = f'{inner}<{tag} {first}="{one}" {second}="{two}"'
             elif attrs:
                 start = inner + "<" + tag + "".join(
                     [f' {name}="{escape(attrs[name])}"' for name in sorted(attrs)])

@@ -112,6 +112,17 @@ def test_a_single_attribute_is_escaped_too(value: str, written: str) -> None:
     assert body(Element("a", {"v": value})) == f'<a v="{written}"/>\n'
 
 
+@pytest.mark.parametrize("attrs, written", [
+    ({"xyz": "1 2 3", "rpy": "0 0 0"}, ' rpy="0 0 0" xyz="1 2 3"'),
+    ({"rpy": "0 0 0", "xyz": "1 2 3"}, ' rpy="0 0 0" xyz="1 2 3"'),
+    ({"b": 'x"y', "a": "<&>"}, ' a="&lt;&amp;&gt;" b="x&quot;y"'),
+    ({"a": "p>q", "B": "r&s"}, ' B="r&amp;s" a="p&gt;q"'),
+])
+def test_two_attributes_are_sorted_and_escaped_too(attrs: dict, written: str) -> None:
+    """Two attributes (the commonest case after one, written without sorting a list)."""
+    assert body(Element("a", attrs)) == f"<a{written}/>\n"
+
+
 def test_attribute_newlines_kept() -> None:
     """Attribute values are written raw apart from the four escapes (minidom 3.11)."""
     assert body(Element("a", {"v": "1\n2\t3"})) == '<a v="1\n2\t3"/>\n'
