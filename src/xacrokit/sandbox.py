@@ -274,6 +274,12 @@ class Policy:
     # -- calls ------------------------------------------------------------------------------
 
     def call(self, func: Any, *args: Any, **kwargs: Any) -> Any:
+        if id(func) in _plain_calls(None) and self._may_call(func):
+            # math's own functions (radians, sin, ...), abs and float: none of the checks
+            # below applies to them, so they are called at once (the result is still checked)
+            result = func(*args, **kwargs)
+            self._check_result(result)
+            return result
         if not self._may_call(func):
             raise SandboxError(f"calling {_callable_name(func)} is not allowed")
         if func is type and len(args) != 1:
@@ -598,6 +604,16 @@ def sandbox_formatter(policy: Policy) -> Any:
 def _field_name_split(field_name: str) -> tuple[Any, Iterable[tuple[bool, Any]]]:
     import _string   # the C helper string.Formatter itself uses
     return _string.formatter_field_name_split(field_name)
+
+
+@memoised(1)
+def _plain_calls(_: None) -> frozenset[int]:
+    """The callables for which Policy.call only calls and checks the result: math's builtin
+    functions as exposed (not the bounded wrappers), abs and float."""
+    exposed = _checked_math(None).values()
+    return frozenset([id(v) for v in exposed
+                      if type(v) is types.BuiltinFunctionType and getattr(v, "__self__", None) is math]
+                     + [id(abs), id(float)])
 
 
 def checked_math() -> dict[str, Any]:

@@ -255,3 +255,41 @@ def test_checked_math_gives_each_caller_its_own_dict() -> None:
     second = checked_math()
     assert "extra" not in second
     assert second["factorial"] is first["factorial"]
+
+
+# -- plain calls ------------------------------------------------------------------------------
+
+def test_plain_calls_are_maths_builtins_abs_and_float_only() -> None:
+    """The callables called without the general checks: never a bounded wrapper or a consumer."""
+    import math
+    from xacrokit.sandbox import _plain_calls
+    plain = _plain_calls(None)
+    assert id(math.radians) in plain and id(math.atan2) in plain and id(abs) in plain
+    names = checked_math()
+    for name in ("factorial", "comb", "perm", "prod", "lcm"):
+        assert id(names[name]) not in plain
+    assert not {id(f) for f in (sorted, min, max, sum, map, str, repr, type, vars, int)} & plain
+
+
+@pytest.mark.parametrize("expression, expected", [
+    ("radians(90)", "1.5707963267948966"), ("-radians(90)", "-1.5707963267948966"),
+    ("math.sin(0)", "0.0"), ("python.abs(-2)", "2"), ("float('1.5')", "1.5"), ("atan2(1, 1)", "0.7853981633974483"),
+])
+def test_plain_calls_give_what_python_gives(expression: str, expected: str) -> None:
+    assert value(expression) == expected
+
+
+@pytest.mark.parametrize("expression, message", [
+    ("math.pow(10, 400)", "math range error"), ("sqrt(-1)", "math domain error"),
+    ("float('x')", "could not convert string to float: 'x'"),
+    ("radians('a')", "must be real number, not str"),
+])
+def test_plain_calls_fail_as_python_does(expression: str, message: str) -> None:
+    assert message in refused(expression)
+
+
+def test_a_plain_call_still_needs_to_be_allowed() -> None:
+    """math's functions are allowed to every policy; a policy that allows nothing refuses abs."""
+    policy = Policy(Limits(), (), frozenset())
+    with pytest.raises(SandboxError, match="calling 'abs' is not allowed"):
+        policy.call(abs, -1)
