@@ -7,6 +7,7 @@ reports the line and column of every element. External entities are never fetche
 
 from __future__ import annotations
 
+import os
 import pyexpat as expat   # xml.parsers.expat re-exports it; its packages cost start-up
 
 TYPE_CHECKING = False
@@ -28,8 +29,7 @@ def read_source(path: str, display: str | None = None, record: Any = None) -> So
 
     `record` (a cache.Record) is told the bytes read, for the compile cache.
     """
-    with open(path, "rb") as handle:
-        raw = handle.read()
+    raw = read_bytes(path)
     if record is not None:
         record.read(path, raw)
     try:
@@ -42,6 +42,28 @@ def read_source(path: str, display: str | None = None, record: Any = None) -> So
     if "\r" in text:
         text = text.replace("\r\n", "\n").replace("\r", "\n")
     return SourceFile(display or path, text)
+
+
+_READ_FLAGS = os.O_RDONLY | getattr(os, "O_BINARY", 0) | getattr(os, "O_CLOEXEC", 0)
+
+
+def read_bytes(path: str) -> bytes:
+    """A file's whole content, read with os-level calls (an io object per file costs more than
+    reading a small file does). Errors are the OSErrors open() and read() raise."""
+    fd = os.open(path, _READ_FLAGS)
+    try:
+        size = os.fstat(fd).st_size
+        data = os.read(fd, size + 1 if size else 1 << 16)   # a regular file: all of it at once
+        if not data:
+            return data
+        chunks = [data]
+        while True:   # the file grew meanwhile, or it is not a regular file (a pipe)
+            chunk = os.read(fd, 1 << 16)
+            if not chunk:
+                return data if len(chunks) == 1 else b"".join(chunks)
+            chunks.append(chunk)
+    finally:
+        os.close(fd)
 
 
 def parse_source(source: SourceFile, stack: Frame | None = None) -> Document:

@@ -389,3 +389,46 @@ def test_parse_source_always_makes_a_new_tree() -> None:
     """A tree from parse_source belongs to its caller alone, who may change it."""
     source = SourceFile("robot.xacro", unique_text("r"))
     assert parse_source(source) is not parse_source(source)
+
+
+# -- reading files ------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("content", [b"", b"<r/>", b"x" * 200_000, "é\u00e9".encode()])
+def test_read_bytes_gives_the_whole_file(tmp_path: Path, content: bytes) -> None:
+    from xacrokit.loader import read_bytes
+    path = tmp_path / "f.xacro"
+    path.write_bytes(content)
+    assert read_bytes(str(path)) == content
+
+
+def test_read_bytes_reads_a_pipe_to_its_end(tmp_path: Path) -> None:
+    """Not a regular file (its size says 0): read until the writer closes it."""
+    import os
+    import threading
+    from xacrokit.loader import read_bytes
+    if not hasattr(os, "mkfifo"):
+        pytest.skip("no named pipes here")
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    payload = b"<r>" + b"y" * 300_000 + b"</r>"
+
+    def write() -> None:
+        with open(fifo, "wb") as handle:
+            handle.write(payload)
+    writer = threading.Thread(target=write)
+    writer.start()
+    assert read_bytes(str(fifo)) == payload
+    writer.join()
+
+
+@pytest.mark.parametrize("make, error", [(lambda p: p.mkdir(), IsADirectoryError),
+                                         (lambda p: None, FileNotFoundError)])
+def test_read_bytes_raises_what_open_raises(tmp_path: Path, make: object, error: type) -> None:
+    from xacrokit.loader import read_bytes
+    path = tmp_path / "thing"
+    make(path)   # type: ignore[operator]
+    with pytest.raises(error) as info:
+        read_bytes(str(path))
+    with pytest.raises(error) as expected:
+        open(path, "rb").read()
+    assert info.value.strerror == expected.value.strerror
