@@ -62,6 +62,13 @@ def tokenize(text: str, sep: str = ",; ", skip_empty: bool = True) -> list[str]:
     return [p for p in parts if p] if skip_empty else parts
 
 
+_TOKENIZE = trusted(tokenize)
+# the warnings of the deprecated direct names, written once
+_DEPRECATED = {name: DEPRECATED_MESSAGE.format(name=name, ns=ns) for name, ns in (
+    ("sorted", "python"), ("range", "python"), ("load_yaml", "xacro"), ("abs_filename", "xacro"),
+    ("dotify", "xacro"))}
+
+
 def build_globals(host: Host) -> dict[str, Any]:
     """A fresh dict of global symbols bound to one processing context (see globals_and_callables)."""
     return globals_and_callables(host)[0]
@@ -92,12 +99,12 @@ def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
     symbols: dict[str, Any] = {}
 
     def deprecated(func: Callable[..., Any], name: str, ns: str) -> Callable[..., Any]:
-        message = DEPRECATED_MESSAGE.format(name=name, ns=ns)
+        message = _DEPRECATED[name]
 
         def wrapper(*args: Any, **kwargs: Any) -> Any:
             host.warn(message)
             return func(*args, **kwargs)
-        return trusted(wrapper)
+        return ours(wrapper)
 
     def checked_range(*args: int) -> range:
         span = range(*args)
@@ -107,7 +114,7 @@ def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
         return span
 
     python = Namespace(shared_python)
-    python["range"] = trusted(checked_range)
+    python["range"] = ours(checked_range)
     python["sorted"] = sorted
     symbols.update(shared_direct)
     symbols["sorted"] = deprecated(sorted, "sorted", "python")
@@ -124,7 +131,7 @@ def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
                 raise TypeError(f"{severity}() missing 1 required positional argument: 'msg'")
             host.user_message(severity, args, print_location)
             return ""
-        return trusted(emit)
+        return ours(emit)
 
     def print_location() -> str:
         host.print_location()
@@ -143,16 +150,24 @@ def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
         return host.abs_filename(spec)
 
     xacro = Namespace(
-        load_yaml=trusted(load_yaml), abs_filename=trusted(abs_filename), dotify=YamlDict,
-        arg=trusted(arg), message=message_function("message", False),
+        load_yaml=ours(load_yaml), abs_filename=ours(abs_filename), dotify=YamlDict,
+        arg=ours(arg), message=message_function("message", False),
         warning=message_function("warning", True), error=message_function("error", True),
-        print_location=trusted(print_location), fatal=trusted(fatal), tokenize=trusted(tokenize))
+        print_location=ours(print_location), fatal=ours(fatal), tokenize=_TOKENIZE)
     symbols["xacro"] = xacro
     for name in ("load_yaml", "abs_filename", "dotify"):
         symbols[name] = deprecated(xacro[name], name, "xacro")
     own = [python["range"], symbols["sorted"], symbols["range"], *xacro.values(),
            symbols["load_yaml"], symbols["abs_filename"], symbols["dotify"]]
     return symbols, shared_ids.union(id(f) for f in own if callable(f))
+
+
+def ours(func: Callable[..., Any]) -> Callable[..., Any]:
+    """sandbox.trusted for the functions made above, each run: all of them are plain nested
+    functions, so its checks are known (the name without '<locals>', the mark)."""
+    func.__qualname__ = func.__name__
+    func.xacro_callable = True   # type: ignore[attr-defined]
+    return func
 
 
 def exposed_callables(symbols: dict[str, Any]) -> frozenset[int]:
