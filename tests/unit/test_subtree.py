@@ -124,7 +124,7 @@ WITH_TAGS = (f'<robot {NS}><xacro:property name="p" value="0.5"/>'
              '</robot>')
 
 
-@pytest.mark.parametrize("body", [
+TAG_BODIES = [
     '<link name="l_${i}"><visual><xacro:mat c="${i}"/><origin xyz="${i} 0 0"/></visual>'
     '<!-- dropped before the tag --><xacro:if value="${i == 1}"><one/></xacro:if><tail/></link>',
     '<a><xacro:attribute name="z" value="${i}"/><b w="${p}"/></a>',
@@ -133,20 +133,14 @@ WITH_TAGS = (f'<robot {NS}><xacro:property name="p" value="0.5"/>'
     '<a><xacro:element xacro:name="dyn_${i}" k="${i}"><in/></xacro:element><b/></a>',
     '<a><b/><xacro:unless value="${i == 1}"><xacro:mat c="9"/></xacro:unless>t ${i}<c/></a>',
     '<a>\n  <!-- kept -->\n  <b/>\n  <!-- gone -->\n  <xacro:mat c="${i}"/>\n  <c/>\n</a>',
-])
-def test_compiled_output_with_xacro_tags_is_the_walks(body: str) -> None:
-    output, warnings, error = same_either_way(WITH_TAGS % body)
-    assert error is None and output.count("<") > 6
+]
 
 
-@pytest.mark.parametrize("body", [
+TAG_ERRORS = [
     '<a><b/><xacro:mat c="${nope}"/><c/></a>',          # an error inside a handler
     '<a><b/><xacro:nomacro/><c/></a>',                 # an unknown macro
     '<a><xacro:if value="${i}" bad="1"><b/></xacro:if><c v="${missing}"/></a>',
-])
-def test_compiled_errors_with_xacro_tags_are_the_walks(body: str) -> None:
-    output, warnings, error = same_either_way(WITH_TAGS % body)
-    assert error is not None
+]
 
 
 def test_element_limit_with_a_handler_inside_is_reported_at_the_same_element() -> None:
@@ -155,28 +149,36 @@ def test_element_limit_with_a_handler_inside_is_reported_at_the_same_element() -
     assert len(errors) > 4   # failing at many different elements, each the same either way
 
 
-@pytest.mark.parametrize("body", [
+PLAIN_BODIES = [
     '<link name="l_${i}"><inertial><mass value="${i * p}"/></inertial></link>',
     '<a k="${i}" s="static" xacro:gone="1"><b t="${p}">x ${i} y</b><!-- ${i} kept --></a>',
     f'<a {NS} q="${{i}}"><b/></a>',                                  # xmlns:xacro dropped
     '<a><![CDATA[${i} < raw]]><?pi data?><b c="${[i, p]}"/></a>',      # CDATA, PI, a list
     '<a v="${i == 1}" w="${i / 3}" z="${10**30}"><b/>   \n </a>',    # bool, float, big int
     '<a v="$${i}" w="${\'&lt;\'}"><b>$${literal}</b></a>',             # escapes
-])
-def test_compiled_output_is_the_walks(body: str) -> None:
-    output, warnings, error = same_either_way(MACRO % body)
+]
+
+
+@pytest.mark.parametrize("document", [MACRO % body for body in PLAIN_BODIES]
+                         + [WITH_TAGS % body for body in TAG_BODIES])
+def test_compiled_output_is_the_walks(document: str) -> None:
+    output, warnings, error = same_either_way(document)
     assert error is None and output.count("<") > 4
 
 
-@pytest.mark.parametrize("body", [
+PLAIN_ERRORS = [
     '<a><b v="${missing}"/></a>',                 # undefined name in an attribute
     '<a v="${1/0}"><b/></a>',                     # the expression raises
     '<a><b/>text ${nope} text</a>',               # in a text
     '<a><b v="${i + \'s\'}"/></a>',               # a type error
     '<a><b v="${undefined_one}" w="${x.y}"/></a>',
-])
-def test_compiled_errors_are_the_walks(body: str) -> None:
-    output, warnings, error = same_either_way(MACRO % body)
+]
+
+
+@pytest.mark.parametrize("document", [MACRO % body for body in PLAIN_ERRORS]
+                         + [WITH_TAGS % body for body in TAG_ERRORS])
+def test_compiled_errors_are_the_walks(document: str) -> None:
+    output, warnings, error = same_either_way(document)
     assert error is not None and "t.xacro:1:" in error
 
 
