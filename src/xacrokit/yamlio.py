@@ -8,8 +8,6 @@ TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable, Iterator
 
-from .yamlplain import NOT_PLAIN, read_plain
-
 
 # tag -> factor to the base unit (radians, metres)
 UNIT_TAGS: dict[str, float] = {
@@ -101,6 +99,7 @@ def load(text: str, loader: type | Callable[[], type], max_items: int,
     With `evaluate_unit` (the unit tags' callback), a plain block document is read without
     PyYAML (yamlplain); `loader` (a loader class, or a function making one) reads the rest.
     """
+    from .yamlplain import NOT_PLAIN, read_plain   # only when a document loads YAML
     data = NOT_PLAIN if evaluate_unit is None else read_plain(text, UNIT_TAGS, evaluate_unit)
     if data is NOT_PLAIN:
         data = _load_with_pyyaml(text, loader if isinstance(loader, type) else loader())

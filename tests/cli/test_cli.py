@@ -155,6 +155,16 @@ def test_a_plain_run_imports_only_what_it_needs(project: Path, args: list[str]) 
     assert "EXIT fast []" in result.stderr, result.stderr
 
 
+def test_a_run_without_yaml_does_not_load_the_yaml_reader(project: Path) -> None:
+    """The plain-YAML reader is imported by the first load_yaml, not at start-up."""
+    result = run_script_reporting(XACRO, ["good.xacro"], project, "'xacrokit.yamlplain' in sys.modules")
+    assert result.returncode == 0, result.stderr
+    assert "EXIT fast False" in result.stderr, result.stderr
+    loaded = run_script_reporting(XACRO, ["proj/urdf/main.xacro"], project,
+                                  "'xacrokit.yamlplain' in sys.modules")
+    assert "EXIT fast True" in loaded.stderr, loaded.stderr
+
+
 @pytest.mark.parametrize("script, args", [(XACRO, ["good.xacro"]), (XACROKIT, ["good.xacro"]),
                                           (XACROKIT, ["expand", "good.xacro"]),
                                           (XACRO, ["missing.xacro"])])
