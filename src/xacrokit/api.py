@@ -117,7 +117,8 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
     # faster there. Its messages are held back, and if it fails in any way (a RecursionError
     # may have become any error), it is done again on a big stack, whose outcome is the one
     # reported. Runs watched by an observer go to the big stack at once (it would see both).
-    if observer is None and run_here_begin():
+    here = run_here_begin() if observer is None else None
+    if here is not None:
         held: list[Diagnostic] = []
         recorded = options.record.state() if options.record is not None else None
         try:
@@ -126,7 +127,7 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
         except Exception:   # noqa: BLE001 - the run on a big stack says what it is
             result = None
         finally:
-            run_here_end()
+            run_here_end(here)
         if result is not None:
             if on_warning is not None:
                 for diagnostic in held:

@@ -41,7 +41,7 @@ class _Shared:
     """The process-wide settings expansions change, and the kept thread (the only shared state
     we keep). The garbage collector is paused while any expansion runs; the recursion limit is
     raised while a deep run (on a big stack) runs, and then no expansion runs in its caller's
-    thread (see run_here): a raised limit would let that thread's smaller stack overflow."""
+    thread (see run_here_begin): a raised limit would let that thread's smaller stack overflow."""
 
     def __init__(self) -> None:
         self.lock = _thread.allocate_lock()
@@ -59,9 +59,15 @@ _SHARED = _Shared()
 
 
 def _forget_threads_after_fork() -> None:
-    """A forked child has only the forking thread: the kept one is gone, and a lock another
-    thread held at the fork would never be released."""
+    """A forked child has only the forking thread: the kept one is gone, a lock another
+    thread held at the fork would never be released, and the settings runs in other threads
+    had changed are put back. (A run going on in the forking thread ends on the old state.)"""
     global _SHARED
+    old = _SHARED
+    if old.deep:
+        sys.setrecursionlimit(old.saved_limit)
+    if old.running and old.gc_was_on:
+        gc.enable()
     _SHARED = _Shared()
 
 
@@ -135,7 +141,7 @@ def run_deep(function: Callable[..., Any], *args: Any) -> Any:
     outcome: dict[str, Any] = {}
     done = _thread.allocate_lock()
     done.acquire()
-    _raise_limits()
+    shared = _raise_limits()
     try:
         with _SHARED.lock:
             worker = _SHARED.idle.pop() if _SHARED.idle else None
@@ -151,7 +157,7 @@ def run_deep(function: Callable[..., Any], *args: Any) -> Any:
         worker.wake.release()
         done.acquire()
     finally:
-        _restore_limits()
+        _restore_limits(shared)
     if "error" in outcome:
         raise outcome["error"]
     return outcome["value"]
@@ -163,7 +169,7 @@ def kept_thread() -> int | None:
         return _SHARED.idle[0].ident if _SHARED.idle else None
 
 
-def _raise_limits() -> None:
+def _raise_limits() -> _Shared:
     """Enter a deep run: once no run is going on in a caller's thread, raise the limit."""
     shared = _SHARED
     waiting = False
@@ -177,7 +183,7 @@ def _raise_limits() -> None:
                     sys.setrecursionlimit(max(RECURSION_LIMIT, shared.saved_limit))
                 shared.deep += 1
                 _pause_gc(shared)
-                return
+                return shared
             if not waiting:
                 shared.deep_waiting += 1   # no new run starts in a caller's thread meanwhile
                 waiting = True
@@ -185,8 +191,7 @@ def _raise_limits() -> None:
         shared.here_done.release()
 
 
-def _restore_limits() -> None:
-    shared = _SHARED
+def _restore_limits(shared: _Shared) -> None:
     with shared.lock:
         shared.deep -= 1
         if shared.deep == 0:
@@ -222,24 +227,23 @@ def _resume_gc(shared: _Shared) -> None:
 HERE_LIMIT = 1000 * 4   # a caller's recursion limit above this may not be safe for C recursion
 
 
-def run_here_begin() -> bool:
-    """Whether a run may start in the caller's thread now (then run_here_end must follow)."""
+def run_here_begin() -> _Shared | None:
+    """If a run may start in the caller's thread now, the state to hand to run_here_end."""
     shared = _SHARED
     if getattr(_deep, "active", False) or sys.getrecursionlimit() > HERE_LIMIT:
-        return False
+        return None
     with shared.lock:
         if shared.deep or shared.deep_waiting:
-            return False   # the limit is raised, or about to be: this thread's stack is smaller
+            return None   # the limit is raised, or about to be: this thread's stack is smaller
         if shared.here == 0:
             shared.here_done.acquire()   # free: it is only held while `here` > 0
         shared.here += 1
         _pause_gc(shared)
     _deep.here = True
-    return True
+    return shared
 
 
-def run_here_end() -> None:
-    shared = _SHARED
+def run_here_end(shared: _Shared) -> None:
     _deep.here = False
     with shared.lock:
         shared.here -= 1

@@ -177,3 +177,25 @@ def test_concurrent_runs_of_both_kinds_are_right_and_put_the_settings_back() -> 
     assert outcomes == [True] * 12
     assert sys.getrecursionlimit() == limit and gc.isenabled()
     assert deepstack._SHARED.running == deepstack._SHARED.deep == deepstack._SHARED.here == 0
+
+
+def test_a_forked_child_gets_the_settings_of_other_threads_runs_back() -> None:
+    """Forked while a deep run went on in another thread (faked here), the child has the
+    recursion limit and the collector as they were before that run."""
+    if not hasattr(os, "fork"):
+        pytest.skip("no fork here")
+    shared, limit = deepstack._SHARED, sys.getrecursionlimit()
+    shared.deep, shared.saved_limit, shared.running, shared.gc_was_on = 1, limit, 1, True
+    sys.setrecursionlimit(limit * 10)
+    gc.disable()
+    try:
+        pid = os.fork()
+        if pid == 0:
+            os._exit(0 if sys.getrecursionlimit() == limit and gc.isenabled()
+                     and deepstack._SHARED.deep == 0 else 1)
+        _, status = os.waitpid(pid, 0)
+    finally:
+        shared.deep = shared.running = 0
+        sys.setrecursionlimit(limit)
+        gc.enable()
+    assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0
