@@ -8,7 +8,7 @@ if TYPE_CHECKING:
     from typing import Any, Callable, Mapping
 
 from .context import UNTRUSTED_LIMITS, Context, Options
-from .deepstack import _deep, run_deep, run_here_begin, run_here_end   # noqa: F401 - _deep: tools
+from .deepstack import run_deep, run_here_begin, run_here_end
 from .dom import Document
 from .errors import Diagnostic, InternalError, XacroError, fail
 from .expander import Expander
