@@ -119,6 +119,7 @@ class Policy:
         self.formatter: Any = None   # made on first use (str.format is rare; `string` costs start-up)
         self.helpers = (self.getattr, self.call, self.binop, _no_store, self.tick, self.format,
                         self.compare, self.join)
+        self.plain_calls = _plain_calls(None)   # called at once by call() (see _plain_calls)
         # the usual results, written at once: a float, a bool or a machine-sized integer has
         # at most SHORT_TEXT characters, so only a tiny string limit can refuse one (text())
         quick = self.limits.max_string >= SHORT_TEXT
@@ -274,7 +275,7 @@ class Policy:
     # -- calls ------------------------------------------------------------------------------
 
     def call(self, func: Any, *args: Any, **kwargs: Any) -> Any:
-        if id(func) in _plain_calls(None) and self._may_call(func):
+        if id(func) in self.plain_calls and self._may_call(func):
             # math's own functions (radians, sin, ...), abs and float: none of the checks
             # below applies to them, so they are called at once (the result is still checked)
             result = func(*args, **kwargs)
