@@ -154,19 +154,14 @@ class Expander:
                     handler(self, node, container, macros, symbols, index < last)
                     continue
                 build = node.build
-                if type(build) is not tuple:
-                    if build is False or build < hot:   # not compiled: walked
-                        if build is not False:   # a source element: its uses are counted
-                            node.build = build + 1
-                        out.append(self.eval_element(node, macros, symbols))
-                        continue
-                    build = node.build = subtree.compile_subtree(node, handlers, Expander.call_macro)
-                    if build is False:   # hot, but not compiled
-                        out.append(self.eval_element(node, macros, symbols))
-                        continue
+                if type(build) is int:   # a source element not compiled yet: count its use
+                    if build < hot:
+                        node.build = build + 1
+                    else:   # hot: compiled, if it can be (else False: walked from now on)
+                        build = node.build = subtree.compile_subtree(node, handlers, Expander.call_macro)
                 # a compiled subtree (subtree.py); if it counts its elements at once and
                 # they would cross the limit, the walk reports it at the right element
-                if ctx.elements + build[1] <= ctx.options.max_elements:
+                if type(build) is tuple and ctx.elements + build[1] <= ctx.options.max_elements:
                     out.append(build[0](self, macros, symbols, ctx))
                 else:
                     out.append(self.eval_element(node, macros, symbols))
