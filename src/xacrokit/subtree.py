@@ -40,9 +40,9 @@ def compile_subtree(node: Element, handlers: dict[str, Callable[..., None]],
     handler in between makes elements too), and the number returned is 0.
     """
     size = _size(node)
-    if size is None or size[1] < MIN_ELEMENTS:
+    if size is None or size[0] < MIN_ELEMENTS:
         return False
-    nodes, elements, tags = size
+    elements, tags = size
     writer = _Writer(handlers, call_macro, count_each=tags > 0)
     root = writer.element(node)
     writer.finish()
@@ -54,8 +54,8 @@ def compile_subtree(node: Element, handlers: dict[str, Callable[..., None]],
         "        policy = ctx.policy",
         "        quick_types, quick_int = policy.quick_text_types, policy.quick_int",
         "        max_out = ctx.options.max_output_bytes",
-        "        max_elements = ctx.options.max_elements",
-        *([] if tags else [f"        ctx.elements += {elements}"]),
+        *(["        max_elements = ctx.options.max_elements"] if tags
+          else [f"        ctx.elements += {elements}"]),
         *("        " + line for line in writer.lines),
         f"        return {root}",
         "    return build",
@@ -75,9 +75,9 @@ def _factory(source: str) -> Callable[[tuple], Callable[..., Element]]:
     return namespace["_make"]
 
 
-def _size(root: Element) -> tuple[int, int, int] | None:
-    """(nodes, elements, xacro tags) of a subtree the compiled form can build (xacro tags are
-    not looked into: their handlers expand them); None when it cannot, or is too big."""
+def _size(root: Element) -> tuple[int, int] | None:
+    """(elements, xacro tags) of a subtree the compiled form can build (xacro tags are not
+    looked into: their handlers expand them); None when it cannot, or has over MAX_NODES nodes."""
     nodes = elements = tags = 0
     pending = [root]
     while pending:
@@ -97,7 +97,7 @@ def _size(root: Element) -> tuple[int, int, int] | None:
                 return None
         elif kind not in (TEXT, CDATA, PI):
             return None   # a marker (an expanded block), or anything unexpected
-    return nodes, elements, tags
+    return elements, tags
 
 
 class _Writer:
@@ -135,17 +135,14 @@ class _Writer:
             self.pending_here = None
 
     def element(self, node: Element) -> str:
-        pos = self.constant(node.pos)
+        pos, node_name = self.constant(node.pos), self.constant(node)
         if self.count_each:   # Expander.eval_attributes' count and check, in its place
             self.lines += ["ctx.elements += 1", "if ctx.elements > max_elements:",
-                           f"    x.too_many_elements({self.constant(node)})"]
-        evaluated = [(name, value) for name, value in node.attrs.items()
-                     if not name.startswith(XACRO) and "$" in value]
-        if evaluated:
+                           f"    x.too_many_elements({node_name})"]
+        if any("$" in value and not name.startswith(XACRO) for name, value in node.attrs.items()):
             self.here(pos)
         else:
             self.pending_here = pos
-        node_name = self.constant(node) if evaluated else None
         values: dict[str, str] = {}
         for name, value in node.attrs.items():
             if name.startswith(XACRO):
@@ -175,7 +172,7 @@ class _Writer:
                 self.lines.append(f"{children}.append({self.constant(child)})")
         return element
 
-    def evaluated_attribute(self, node: str | None, name: str, value: str, pos: str) -> str:
+    def evaluated_attribute(self, node: str, name: str, value: str, pos: str) -> str:
         """Expander.eval_attributes for one value holding `$`: evaluated, written as text,
         errors located at the attribute, counted against the output limit."""
         local = self.name("v")
