@@ -69,11 +69,6 @@ _DEPRECATED = {name: DEPRECATED_MESSAGE.format(name=name, ns=ns) for name, ns in
     ("dotify", "xacro"))}
 
 
-def build_globals(host: Host) -> dict[str, Any]:
-    """A fresh dict of global symbols bound to one processing context (see globals_and_callables)."""
-    return globals_and_callables(host)[0]
-
-
 @memoised(1)
 def _shared(_: None) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any], frozenset[int]]:
     """What every run's globals hold alike, made once per process: the builtins of python.*

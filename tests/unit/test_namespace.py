@@ -10,7 +10,7 @@ import pytest
 
 from xacrokit.errors import XacroError
 from xacrokit.sandbox import SandboxError
-from xacrokit.namespace import (DIRECT_BUILTINS, PYTHON_BUILTINS, Namespace, build_globals, globals_and_callables,
+from xacrokit.namespace import (DIRECT_BUILTINS, PYTHON_BUILTINS, Namespace, globals_and_callables,
                                 exposed_callables, tokenize)
 from xacrokit.yamlio import YamlDict
 
@@ -63,7 +63,7 @@ def host() -> FakeHost:
 
 @pytest.fixture
 def symbols(host: FakeHost) -> dict[str, Any]:
-    return build_globals(host)
+    return globals_and_callables(host)[0]
 
 
 # -- contents -------------------------------------------------------------------------------
@@ -118,7 +118,7 @@ def test_xacro_namespace_names(symbols: dict[str, Any]) -> None:
 
 def test_each_call_builds_fresh_globals(host: FakeHost) -> None:
     """Globals are per context: two builds share no namespace objects."""
-    first, second = build_globals(host), build_globals(host)
+    first, second = globals_and_callables(host)[0], globals_and_callables(host)[0]
     assert first is not second
     assert first["python"] is not second["python"]
     first["python"]["extra"] = 1
@@ -291,7 +291,7 @@ def test_the_callables_listed_with_the_globals_are_exactly_those_exposed(host: F
 
 def test_shared_globals_are_copied_into_each_run(host: FakeHost) -> None:
     """The builtins and math names are made once, but each run's namespaces are its own."""
-    first, second = build_globals(host), build_globals(host)
+    first, second = globals_and_callables(host)[0], globals_and_callables(host)[0]
     first["math"]["extra"] = 1
     first["extra"] = 1
     assert "extra" not in second["math"] and "extra" not in second
