@@ -52,7 +52,7 @@ class _Shared:
         self.saved_limit = 0       # the recursion limit to put back
         self.here = 0              # runs in their callers' threads
         self.here_done = _thread.allocate_lock()   # held while `here` > 0
-        self.idle: list[_Worker] = []   # the kept thread, waiting (at most one)
+        self.kept: _Worker | None = None   # the kept thread, waiting
 
 
 _SHARED = _Shared()
@@ -117,10 +117,11 @@ def _serve(worker: _Worker) -> None:
         del function, args, outcome
         keep = _may_keep(worker)
         if keep:
-            with _SHARED.lock:
-                keep = not _SHARED.idle
+            shared = _SHARED
+            with shared.lock:
+                keep = shared.kept is None
                 if keep:
-                    _SHARED.idle.append(worker)
+                    shared.kept = worker
         done.release()
         del done
         if not keep:
@@ -143,8 +144,8 @@ def run_deep(function: Callable[..., Any], *args: Any) -> Any:
     done.acquire()
     shared = _raise_limits()
     try:
-        with _SHARED.lock:
-            worker = _SHARED.idle.pop() if _SHARED.idle else None
+        with shared.lock:
+            worker, shared.kept = shared.kept, None
         if worker is None:
             worker = _Worker()
             previous = _thread.stack_size()
@@ -165,8 +166,9 @@ def run_deep(function: Callable[..., Any], *args: Any) -> Any:
 
 def kept_thread() -> int | None:
     """The identity of the thread kept for the next expansion, if any (for tests and reports)."""
-    with _SHARED.lock:
-        return _SHARED.idle[0].ident if _SHARED.idle else None
+    shared = _SHARED
+    with shared.lock:
+        return shared.kept.ident if shared.kept is not None else None
 
 
 def _raise_limits() -> _Shared:
