@@ -115,6 +115,7 @@ class Context:
         self.diagnostic_chars = 0
         self.empty_builtins: dict[str, Any] = {}   # every scope's __builtins__ (one per run)
         self.file_identities: dict[str, Any] = {}   # include name -> Expander.file_identity
+        self.statuses: dict[str, os.stat_result | None] = {}   # path -> Context.status
         self.max_collection = options.max_collection
         # a weak proxy: the globals' functions referring back to the context would make a
         # reference cycle, so a finished run's tree would wait for the cyclic collector
@@ -217,14 +218,29 @@ class Context:
         """Where an include is read from: relative paths are taken from --root-dir."""
         return os.path.join(self.root_dir, filename)
 
+    def status(self, path: str) -> os.stat_result | None:
+        """os.stat of a file this run reads, None when it cannot be stat'ed. Asked once per run:
+        the include cycle check, the regular-file check and the read all use it."""
+        try:
+            return self.statuses[path]
+        except KeyError:
+            pass
+        try:
+            status: os.stat_result | None = os.stat(path)
+        except (OSError, ValueError):
+            status = None
+        self.statuses[path] = status
+        return status
+
     def load_document(self, filename: str) -> Document:
         path = self.open_path(filename)
         if self.guard is not None:
             self.guard.check(path, filename)
-        check_readable(path, filename)
+        status = check_readable(path, filename, self)
         document = self.documents.get(path)
         if document is None:
-            document = parse_file(path, filename, self.frame, self.options.record)
+            document = parse_file(path, filename, self.frame, self.options.record,
+                                  status.st_size if status is not None else None)
             self.documents[path] = document
         return document
 
@@ -232,9 +248,10 @@ class Context:
         path = self.abs_filename(str(filename))
         if self.guard is not None:
             self.guard.check(path, path)
-        check_readable(path, path)
+        status = check_readable(path, path, self)
         try:
-            text = read_source(path, path, self.options.record).text
+            text = read_source(path, path, self.options.record,
+                               status.st_size if status is not None else None).text
         except OSError as exc:
             fail(f"cannot read YAML file '{path}': {exc.strerror}",
                  hint="the path is taken relative to the file being processed")
@@ -371,17 +388,18 @@ class Context:
             self.marker_list = target
 
 
-def check_readable(path: str, shown: str) -> None:
-    """An included or loaded file must be a regular file: a device or a FIFO would never end."""
+def check_readable(path: str, shown: str, ctx: Context) -> os.stat_result | None:
+    """An included or loaded file must be a regular file: a device or a FIFO would never end
+    (and opening a device can do things). Its status, or None when it cannot be stat'ed."""
     if "\0" in path:
         fail(f"the file name '{shown}' contains a NUL character")
-    try:
-        mode = os.stat(path).st_mode
-    except (OSError, ValueError):
-        return   # opening it reports the problem in the usual words
-    if not stat.S_ISREG(mode):
+    status = ctx.status(path)
+    if status is None:
+        return None   # opening it reports the problem in the usual words
+    if not stat.S_ISREG(status.st_mode):
         fail(f"cannot read '{shown}': not a regular file",
              hint="includes and YAML files must be ordinary files, not devices, pipes or folders")
+    return status
 
 
 def _arg_text(value: Any) -> str:

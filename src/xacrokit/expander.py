@@ -467,11 +467,8 @@ class Expander:
         known = self.ctx.file_identities.get(filename)
         if known is None:
             path = self.ctx.open_path(filename)
-            try:
-                status = os.stat(path)
-                known = (status.st_dev, status.st_ino)
-            except (OSError, ValueError):
-                known = os.path.realpath(path)
+            status = self.ctx.status(path)
+            known = (status.st_dev, status.st_ino) if status is not None else os.path.realpath(path)
             self.ctx.file_identities[filename] = known
         return known
 

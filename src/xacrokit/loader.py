@@ -24,12 +24,13 @@ _FIRST_BUFFER = 16 * 1024   # minidom reads files in chunks of this many charact
 XACRO_NS_HINT = 'declare the xacro namespace on the root element: xmlns:xacro="http://www.ros.org/wiki/xacro"'
 
 
-def read_source(path: str, display: str | None = None, record: Any = None) -> SourceFile:
+def read_source(path: str, display: str | None = None, record: Any = None,
+                size: int | None = None) -> SourceFile:
     """Read a file as the reference does (text mode, UTF-8), keeping the path as given.
 
-    `record` (a cache.Record) is told the bytes read, for the compile cache.
+    `record` (a cache.Record) is told the bytes read, for the compile cache. `size`: see read_bytes.
     """
-    raw = read_bytes(path)
+    raw = read_bytes(path, size)
     if record is not None:
         record.read(path, raw)
     try:
@@ -47,14 +48,19 @@ def read_source(path: str, display: str | None = None, record: Any = None) -> So
 _READ_FLAGS = os.O_RDONLY | getattr(os, "O_BINARY", 0) | getattr(os, "O_CLOEXEC", 0)
 
 
-def read_bytes(path: str) -> bytes:
+def read_bytes(path: str, size: int | None = None) -> bytes:
     """A file's whole content, read with os-level calls (an io object per file costs more than
-    reading a small file does). Errors are the OSErrors open() and read() raise."""
+    reading a small file does). Errors are the OSErrors open() and read() raise.
+
+    `size` is the file's size from a stat just made, if the caller has one: reading exactly
+    that many bytes then ends the read without asking for more (a file that grew meanwhile
+    gives more, and is read on to its end)."""
     fd = os.open(path, _READ_FLAGS)
     try:
-        size = os.fstat(fd).st_size
+        if size is None:
+            size = os.fstat(fd).st_size
         data = os.read(fd, size + 1 if size else 1 << 16)   # a regular file: all of it at once
-        if not data:
+        if len(data) == size or not data:
             return data
         chunks = [data]
         while True:   # the file grew meanwhile, or it is not a regular file (a pipe)
@@ -85,8 +91,8 @@ def parse_source(source: SourceFile, stack: Frame | None = None) -> Document:
 
 
 def parse_file(path: str, display: str | None = None, stack: Frame | None = None,
-               record: Any = None) -> Document:
-    return parse_shared(read_source(path, display, record), stack)
+               record: Any = None, size: int | None = None) -> Document:
+    return parse_shared(read_source(path, display, record, size), stack)
 
 
 # Trees of parsed files, shared by the expansions of this process (a memo of a pure function,

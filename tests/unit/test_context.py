@@ -296,3 +296,29 @@ def test_abs_filename_is_relative_to_the_current_file() -> None:
 def test_open_path_uses_root_dir() -> None:
     assert make_context(Options(root_dir="/base")).open_path("a/b.xacro") == "/base/a/b.xacro"
     assert make_context().open_path("a.xacro") == os.path.join(os.curdir, "a.xacro")
+
+
+def test_each_included_file_is_stated_once_per_run(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The cycle check, the regular-file check and the read share one os.stat per file."""
+    (tmp_path / "part.xacro").write_text(
+        '<robot xmlns:xacro="http://www.ros.org/wiki/xacro"><link name="p"/></robot>')
+    top = ('<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">'
+           '<xacro:include filename="part.xacro"/><xacro:include filename="part.xacro"/></robot>')
+    stated: list[str] = []
+    real_stat = os.stat
+
+    def counting_stat(path: object, *args: object, **kwargs: object) -> os.stat_result:
+        stated.append(os.fspath(path))   # type: ignore[arg-type]
+        return real_stat(path, *args, **kwargs)   # type: ignore[arg-type]
+    monkeypatch.setattr(os, "stat", counting_stat)
+    text = expand_string(top, str(tmp_path / "top.xacro")).text
+    assert text.count('<link name="p"/>') == 2
+    assert [p for p in stated if p.endswith("part.xacro")] == [str(tmp_path / "part.xacro")]
+
+
+def test_a_folder_given_as_include_is_refused_as_not_a_regular_file(tmp_path: Path) -> None:
+    (tmp_path / "sub").mkdir()
+    top = ('<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">'
+           '<xacro:include filename="sub"/></robot>')
+    with pytest.raises(XacroError, match="not a regular file"):
+        expand_string(top, str(tmp_path / "top.xacro"))

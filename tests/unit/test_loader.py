@@ -432,3 +432,13 @@ def test_read_bytes_raises_what_open_raises(tmp_path: Path, make: object, error:
     with pytest.raises(error) as expected:
         open(path, "rb").read()
     assert info.value.strerror == expected.value.strerror
+
+
+@pytest.mark.parametrize("told", [0, 3, 10, 20, 500])
+def test_read_bytes_with_a_stale_size_still_gives_the_whole_file(tmp_path: Path, told: int) -> None:
+    """The size from an earlier stat may be out of date (the file grew or shrank since)."""
+    from xacrokit.loader import read_bytes
+    path = tmp_path / "f.xacro"
+    content = b"<robot name='r'/>\n"   # 18 bytes
+    path.write_bytes(content)
+    assert read_bytes(str(path), told) == content
