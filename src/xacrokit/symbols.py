@@ -282,6 +282,12 @@ class Scope(dict):
         return self.lookup(key, default)
 
 
+_SPACES = " \t\n\v\f\r"   # the ASCII whitespace int() and float() skip around a number
+_INT_CHARS = "0123456789+-"
+_FLOAT_CHARS = "0123456789+-.eE"
+_FLOAT_WORDS = frozenset(sign + word for sign in ("", "+", "-") for word in ("inf", "infinity", "nan"))
+
+
 def literal(value: Any) -> Any:
     """Type a property value as xacro 2.1.1 does on assignment.
 
@@ -294,10 +300,7 @@ def literal(value: Any) -> Any:
         return value[1:-1]
     if "_" in value:
         return value
-    head = value[:1]
-    # a number starts with a digit, a sign, a dot or a space, or is inf/nan: names skip the two
-    # failing conversions (an exception each)
-    if not head.isalpha() or head in "iInN":
+    if not value.isascii():   # int() and float() read other digits and spaces too
         try:
             return int(value)
         except ValueError:
@@ -306,6 +309,22 @@ def literal(value: Any) -> Any:
             return float(value)
         except ValueError:
             pass
+    else:
+        # Only the conversion that can succeed is tried: a failed one raises, which costs more
+        # than the rest of this function, and most values are names, ${} or vectors.
+        word = value.strip(_SPACES)
+        if not word:
+            return value
+        if not word.strip(_INT_CHARS):
+            try:
+                return int(value)
+            except ValueError:
+                pass
+        if not word.strip(_FLOAT_CHARS) or word.lower() in _FLOAT_WORDS:
+            try:
+                return float(value)
+            except ValueError:
+                pass
     if value == "true" or value == "True":
         return True
     if value == "false" or value == "False":

@@ -598,3 +598,16 @@ def test_new_scopes_below_a_filled_scope_see_its_names() -> None:
     scopes[1].set_raw("m", "macro")
     deeper = Scope(Scope(inner))
     assert deeper["m"] == "macro"
+
+
+def test_literal_is_its_definition_on_every_short_text() -> None:
+    """Every text of up to four characters from the characters numbers are made of (and a few
+    others): the choice of which conversion to try changes no result."""
+    import itertools
+    alphabet = "01+-.eEinfNaty \t\x0bx"
+    for size in range(5):
+        for chars in itertools.product(alphabet, repeat=size):
+            text = "".join(chars)
+            expected, value = _literal_by_definition(text), literal(text)
+            assert type(value) is type(expected), text
+            assert value == expected or (value != value and expected != expected), text
