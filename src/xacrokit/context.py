@@ -221,10 +221,9 @@ class Context:
     def status(self, path: str) -> os.stat_result | None:
         """os.stat of a file this run reads, None when it cannot be stat'ed. Asked once per run:
         the include cycle check, the regular-file check and the read all use it."""
-        try:
-            return self.statuses[path]
-        except KeyError:
-            pass
+        known = self.statuses.get(path, False)
+        if known is not False:
+            return known
         try:
             status: os.stat_result | None = os.stat(path)
         except (OSError, ValueError):
