@@ -264,7 +264,7 @@ def process(input_file_name: Any, just_deps: bool = False, xacro_ns: bool = True
     """The text the command line would print (the document, or with just_deps the dependencies)."""
     try:
         result = expand_file(os.fspath(input_file_name), mappings, on_warning=_print_diagnostic,
-                             verbosity=verbosity)
+                             verbosity=verbosity, text_only=True)
         return " ".join(result.deps) if just_deps else result.text
     except XacroError as err:
         raise XacroException.wrap(err) from None

@@ -116,6 +116,9 @@ class Context:
         self.empty_builtins: dict[str, Any] = {}   # every scope's __builtins__ (one per run)
         self.file_identities: dict[str, Any] = {}   # include name -> Expander.file_identity
         self.statuses: dict[str, os.stat_result | None] = {}   # path -> Context.status
+        # Only the text is wanted, nothing changes the document: parsed subtrees that expand
+        # to copies of themselves go into it as they are (dom.StaticTree)
+        self.share_static = False
         self.max_collection = options.max_collection
         # a weak proxy: the globals' functions referring back to the context would make a
         # reference cycle, so a finished run's tree would wait for the cyclic collector

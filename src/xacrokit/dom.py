@@ -36,11 +36,12 @@ class Element:
         self.pos = pos
         self.frame = frame
         # the expander's note: None (not looked at yet), False (attributes need evaluating),
-        # or the attributes themselves when they are copied as they are
+        # or the attributes themselves when they are copied as they are (for a parsed element
+        # whose whole subtree is copied as it is, a StaticTree holding them)
         self.static: Any = None
         # the expander's other note (subtree.py), for parsed elements only: how often the
         # subtree was expanded (an int; the loader starts it at 0), then its compiled
-        # (build, elements) or False; False for every element made otherwise
+        # (build, elements) or None (walked); False for every element made otherwise
         self.build: Any = False
 
     def elements(self) -> list[Element]:
@@ -48,6 +49,22 @@ class Element:
 
     def __repr__(self) -> str:
         return f"<Element {self.tag} at {self.pos}>"
+
+
+class StaticTree(dict):
+    """The expander's note on a parsed element whose whole subtree expands to a copy of itself
+    (no `$`, no xacro tag or attribute, no comment switching comment evaluation): its
+    attributes (as the plain note has them), its number of elements, the position of its last
+    element (where the walk would leave `ctx.here`), and its text as the serializer wrote it,
+    per indentation: (text, what the output limit counts)."""
+
+    __slots__ = ("elements", "last", "texts")
+
+    def __init__(self, attrs: dict[str, Any], elements: int, last: Pos | None) -> None:
+        super().__init__(attrs)
+        self.elements = elements
+        self.last = last
+        self.texts: dict[str, tuple[str, int]] = {}
 
 
 class Text:

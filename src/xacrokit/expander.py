@@ -12,7 +12,7 @@ if TYPE_CHECKING:
     from typing import Any, Callable
 
 from .context import Context
-from .dom import COMMENT, ELEMENT, MARKER, TEXT, Comment, Document, Element, Text
+from .dom import COMMENT, ELEMENT, MARKER, TEXT, Comment, Document, Element, StaticTree, Text
 from .errors import XacroError, did_you_mean, fail
 from .expressions import KEYWORDS
 from .locate import attribute_name_position, attribute_position, text_position
@@ -98,7 +98,8 @@ class Expander:
         ctx.here = node.pos
         static = node.static
         if static is None:
-            static = node.static = _static_attributes(node.attrs)
+            static = node.static = static_note(node) if node.build is not False else \
+                _static_attributes(node.attrs)
         if static is not False:
             return dict(static) if static else {}
         attrs: dict[str, str] = {}
@@ -144,6 +145,7 @@ class Expander:
         last = len(nodes) - 1
         handlers = HANDLERS
         hot = subtree.HOT
+        share = ctx.share_static
         for index, node in enumerate(nodes):
             kind = node.kind
             if kind == ELEMENT:
@@ -154,11 +156,21 @@ class Expander:
                     handler(self, node, container, macros, symbols, index < last)
                     continue
                 build = node.build
+                if share and build is not False:   # a parsed element, and the text is all we make
+                    static = node.static
+                    if static is None:
+                        static = node.static = static_note(node)
+                    if type(static) is StaticTree and ctx.elements + static.elements <= ctx.options.max_elements:
+                        # its expansion would be a copy of it: the tree itself goes in
+                        ctx.elements += static.elements
+                        ctx.here = static.last
+                        out.append(node)
+                        continue
                 if type(build) is int:   # a source element not compiled yet: count its use
                     if build < hot:
                         node.build = build + 1
-                    else:   # hot: compiled, if it can be (else False: walked from now on)
-                        build = node.build = subtree.compile_subtree(node, handlers, Expander.call_macro)
+                    else:   # hot: compiled, if it can be (else None: walked from now on)
+                        build = node.build = subtree.compile_subtree(node, handlers, Expander.call_macro) or None
                 # a compiled subtree (subtree.py); if it counts its elements at once and
                 # they would cross the limit, the walk reports it at the right element
                 if type(build) is tuple and ctx.elements + build[1] <= ctx.options.max_elements:
@@ -734,6 +746,37 @@ def _visible_macros(macros: Scope) -> list[tuple[str, Any]]:
                         found.setdefault(f"{key}.{inner}", item)
         scope = scope.parent
     return list(found.items())
+
+
+def static_note(node: Element) -> Any:
+    """The expander's note on a parsed element (Element.static): a StaticTree when its whole
+    subtree expands to a copy of itself, else its attributes when they are copied as they are,
+    else False. The notes of its children are made on the way, as far as they are looked at."""
+    attrs = _static_attributes(node.attrs)
+    if attrs is False or node.tag.startswith(XACRO):
+        return attrs
+    elements, last = 1, node.pos
+    for child in node.children:
+        kind = child.kind
+        if kind == ELEMENT:
+            if child.tag.startswith(XACRO):
+                return attrs
+            note = child.static
+            if note is None:
+                note = child.static = static_note(child)
+            if type(note) is not StaticTree:
+                return attrs
+            elements += note.elements
+            last = note.last
+        elif kind == TEXT:
+            if "$" in child.data:
+                return attrs
+        elif kind == COMMENT:
+            if "xacro:eval-comments" in child.data:
+                return attrs
+        elif kind == MARKER:
+            return attrs
+    return StaticTree(attrs, elements, last)
 
 
 def _static_attributes(attrs: dict[str, str]) -> Any:

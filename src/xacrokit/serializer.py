@@ -11,7 +11,7 @@ TYPE_CHECKING = False
 if TYPE_CHECKING:
     from typing import Any
 
-from .dom import CDATA, COMMENT, DOCTYPE, ELEMENT, MARKER, PI, TEXT, Comment, Document, Element
+from .dom import CDATA, COMMENT, DOCTYPE, ELEMENT, MARKER, PI, TEXT, Comment, Document, Element, StaticTree
 
 BANNER_RULE = "=" * 83
 
@@ -80,9 +80,15 @@ def write_node(node: object, out: list[str], indent: str, addindent: str, newl: 
 
 
 def _write_element(root: Element, out: list[str], indent: str, addindent: str, newl: str,
-                   limit: int | None = None) -> None:
-    """Write an element and its subtree (iteratively, so any depth works)."""
+                   limit: int | None = None, reuse: bool = True) -> int:
+    """Write an element and its subtree (iteratively, so any depth works); returns what the
+    output limit counted of it.
+
+    A parsed subtree put into the document as it is (dom.StaticTree) is written the same way
+    every time at a given indentation: its text is kept on it and reused (with `reuse`, and
+    the usual indentation and newline)."""
     append = out.append
+    reuse = reuse and addindent == "  " and newl == "\n"
     # The open elements above the current one: (their children iterator, the indent of
     # those children, their closing tag). The current one's are in locals.
     stack: list[tuple] = []
@@ -102,6 +108,18 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                         append(text)
                 else:
                     write_node(element, out, inner, addindent, newl)
+                continue
+            if reuse and type(element.static) is StaticTree:
+                known = element.static.texts.get(inner)
+                if known is None:
+                    part: list[str] = []
+                    counted = _write_element(element, part, inner, addindent, newl, None, False)
+                    known = element.static.texts[inner] = ("".join(part), counted)
+                append(known[0])
+                size += known[1]
+                if limit is not None and size > limit:
+                    raise SerializeError(f"the output is larger than {limit} bytes "
+                                         "(--max-output-bytes)")
                 continue
             tag = element.tag
             attrs = element.attrs
@@ -135,8 +153,8 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
             else:
                 append(start + open_end)
                 descend = True   # after the limit check
+            size += len(start) + 2 * len(tag)
             if limit is not None:
-                size += len(start) + 2 * len(tag)
                 if size > limit:
                     raise SerializeError(f"the output is larger than {limit} bytes "
                                          "(--max-output-bytes)")
@@ -147,7 +165,7 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                 break   # on with the children
         else:   # the current element's children are done
             if not stack:
-                return
+                return size
             append(closing)
             children_iter, inner, closing = stack.pop()
 

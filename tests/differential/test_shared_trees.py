@@ -6,6 +6,8 @@ warnings or errors). Every differential, golden and corpus case runs twice in-pr
 the trees parsed by the first run must be exactly as they were parsed, and the second run,
 which reuses them, must print the same output and the same messages. A third run compiles every
 plain subtree at its first use (subtree.py, normally after HOT uses) and must say the same too.
+The command puts parsed subtrees that expand to copies of themselves into its document as they
+are (api.expand_file's text_only); a fourth run copies them, and must say the same again.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from differential.test_cases import case_spec, discover, load_case, CASES
 from golden.test_golden import CASES as GOLDEN_CASES, args_of, entry_of
 from support.corpus import Robot, robots
 from support.runs import CORPUS, clean_env, run_ours
-from xacrokit import loader, subtree
+from xacrokit import api, loader, subtree
 from xacrokit.dom import Element
 from xacrokit.memo import WeighedMemo
 from xacrokit.source import Pos
@@ -64,8 +66,9 @@ def recorded(monkeypatch: pytest.MonkeyPatch) -> list[tuple[Any, Any]]:
 
 
 def check_twice(argv: list[str], cwd: Path, env: dict[str, str], trees: list[tuple[Any, Any]]) -> None:
-    """Run three times: walked, walked again on the shared trees, and with every plain
-    subtree compiled at its next use (subtree.py); all three say exactly the same."""
+    """Run four times: walked, walked again on the shared trees, with every plain subtree
+    compiled at its next use (subtree.py), and copying the static subtrees the command shares
+    (text_only off); all four say exactly the same."""
     first = run_ours(argv, cwd, env)
     for document, before in trees:
         assert snapshot(document) == before, f"expanding changed the tree of {document.source.path}"
@@ -79,6 +82,17 @@ def check_twice(argv: list[str], cwd: Path, env: dict[str, str], trees: list[tup
     for document, before in trees:
         assert snapshot(document) == before, f"compiling changed the tree of {document.source.path}"
     assert (third.returncode, third.stdout, third.stderr) == (first.returncode, first.stdout, first.stderr)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(api, "_expand", copying(api._expand))
+        fourth = run_ours(argv, cwd, env)
+    assert (fourth.returncode, fourth.stdout, fourth.stderr) == (first.returncode, first.stdout, first.stderr)
+
+
+def copying(expand: Any) -> Any:
+    """api._expand with text_only off: every subtree copied into the document, none shared."""
+    def expand_copying(*args: Any) -> Any:
+        return expand(*args[:8], False)
+    return expand_copying
 
 
 IN_PROCESS = [c for c in discover() if not case_spec(c).get("process")]

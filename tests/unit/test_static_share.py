@@ -1,0 +1,188 @@
+"""Static subtrees (dom.StaticTree): the expander's note on them, sharing them into a text-only
+run's document, and the serializer reusing their text; every way must print the same."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from xacrokit import loader
+from xacrokit.api import expand_string, process_string
+from xacrokit.dom import ELEMENT, Document, Element, StaticTree
+from xacrokit.errors import XacroError
+from xacrokit.expander import static_note
+from xacrokit.memo import WeighedMemo
+from xacrokit.serializer import SerializeError, serialize
+from xacrokit.source import SourceFile
+
+NS = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
+
+
+@pytest.fixture(autouse=True)
+def fresh_trees(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Trees parsed by one test are not shared with the next (their notes would be filled)."""
+    monkeypatch.setattr(loader, "_parsed", WeighedMemo(loader.PARSED_BUDGET))
+
+
+def first_element(text: str) -> Element:
+    root = loader.parse_source(SourceFile("t.xacro", f"<r {NS}>{text}</r>")).root
+    assert root is not None
+    return root.elements()[0]
+
+
+# -- the note --------------------------------------------------------------------------------------
+
+def test_a_subtree_that_expands_to_itself_gets_a_static_tree() -> None:
+    node = first_element('<a x="1">\n  <b y="2">text</b><!-- c --><c/>\n</a>')
+    note = static_note(node)
+    assert type(note) is StaticTree and dict(note) == {"x": "1"}
+    assert note.elements == 3
+    assert note.last is node.elements()[1].pos   # where the walk leaves ctx.here
+    assert type(node.elements()[0].static) is StaticTree   # the children's notes are made too
+
+
+@pytest.mark.parametrize("text, expected", [
+    ('<a x="${1}"><b/></a>', False),                    # its own attribute is evaluated
+    ('<a xacro:x="1"/>', False),                        # a xacro attribute is dropped
+    ('<a x="1"><b y="${1}"/></a>', {"x": "1"}),          # a child is evaluated
+    ('<a x="1">${1}</a>', {"x": "1"}),                   # a text is evaluated
+    ('<a x="1"><xacro:if value="1"/></a>', {"x": "1"}),  # a xacro tag inside
+    ('<a x="1"><!-- xacro:eval-comments --></a>', {"x": "1"}),   # comments may be evaluated
+])
+def test_other_subtrees_keep_the_plain_note(text: str, expected: Any) -> None:
+    note = static_note(first_element(text))
+    assert type(note) is not StaticTree and note == expected
+
+
+# -- sharing: the same text, errors and state either way ----------------------------------------------
+
+BODY = (f'<robot {NS} name="r"><xacro:property name="p" value="2"/>'
+        '<xacro:macro name="m" params="i"><link name="l${i}"><visual><geometry><box size="1 2 3"/>'
+        '</geometry></visual></link><!-- kept --><gazebo><plugin name="x"><a>1</a><b/></plugin></gazebo>'
+        '</xacro:macro><xacro:m i="1"/><xacro:m i="2"/><static><deep><deeper a="b"/></deep></static></robot>')
+
+
+def outputs(text: str, **settings: Any) -> tuple[Any, ...]:
+    """(text, error, the context's last position) of a text-only and of a copying run."""
+    results = []
+    for text_only in (True, False):
+        try:
+            result = expand_string(text, "t.xacro", text_only=text_only, **settings)
+            results.append((result.text, None, result.context.here))
+        except XacroError as err:
+            results.append((None, err.render(), None))
+    return tuple(results)
+
+
+def test_a_text_only_run_puts_the_parsed_subtrees_themselves_in_its_document() -> None:
+    shared = expand_string(BODY, "t.xacro", text_only=True)
+    copied = expand_string(BODY, "t.xacro", text_only=False)
+    parsed = {id(node) for node in walk(loader.parse_shared(SourceFile("t.xacro", BODY)).root)}
+    in_shared = [node for node in walk(shared.document.root) if id(node) in parsed]
+    assert {node.tag for node in in_shared} >= {"visual", "geometry", "box", "gazebo", "static", "deeper"}
+    assert not any(id(node) in parsed for node in walk(copied.document.root))
+    assert shared.text == copied.text
+    assert shared.context.here == copied.context.here
+
+
+def walk(node: Element) -> list[Element]:
+    found = [node]
+    for child in node.children:
+        if child.kind == ELEMENT:
+            found.extend(walk(child))
+    return found
+
+
+def test_text_only_runs_print_what_copying_runs_print_again_and_again() -> None:
+    first = outputs(BODY)
+    assert first[0] == first[1]
+    assert outputs(BODY) == first   # the texts kept on the trees give the same
+    assert process_string(BODY, "t.xacro") == first[0][0]
+
+
+@pytest.mark.parametrize("limit", range(1, 22))
+def test_the_element_limit_is_reported_at_the_same_element_either_way(limit: int) -> None:
+    shared, copied = outputs(BODY, max_elements=limit)
+    assert shared == copied
+
+
+def test_the_parsed_tree_is_left_as_it_was() -> None:
+    source = SourceFile("t.xacro", BODY)
+    before = loader.parse_source(source)
+    expand_string(BODY, "t.xacro", text_only=True)
+    expand_string(BODY, "t.xacro", text_only=True)
+    after = loader.parse_shared(source)
+    assert serialize(Document([after.root], after.root)) == serialize(Document([before.root], before.root))
+
+
+# -- the serializer ----------------------------------------------------------------------------------
+
+def shared_document() -> tuple[Document, Document]:
+    """A document holding one static parsed subtree twice, at two depths, and one with copies."""
+    node = first_element('<a x="1"><b y="&amp;">text</b><c/></a>')
+    node.static = static_note(node)
+
+    def copy(element: Element) -> Element:
+        return Element(element.tag, dict(element.attrs),
+                       [copy(c) if c.kind == ELEMENT else c for c in element.children])
+    shared = Element("robot", {}, [node, Element("link", {}, [node])])
+    copied = Element("robot", {}, [copy(node), Element("link", {}, [copy(node)])])
+    return Document([shared], shared), Document([copied], copied)
+
+
+def test_the_serializer_keeps_a_static_subtree_text_per_indentation() -> None:
+    shared, copied = shared_document()
+    text = serialize(shared)
+    assert text == serialize(copied)
+    assert set(shared.root.children[0].static.texts) == {"  ", "    "}
+    assert serialize(shared) == text
+
+
+def test_the_output_limit_counts_a_kept_text_as_writing_it_would() -> None:
+    shared, copied = shared_document()
+    serialize(shared)   # the texts are kept now
+
+    def outcome(document: Document, limit: int) -> str:
+        try:
+            return serialize(document, limit=limit)
+        except SerializeError as exc:
+            return str(exc)
+    sizes = range(len(serialize(copied)) + 2)
+    assert [outcome(shared, n) for n in sizes] == [outcome(copied, n) for n in sizes]
+
+
+def test_other_indentations_are_written_out() -> None:
+    shared, copied = shared_document()
+    assert serialize(shared, indent="\t", newl="\r\n") == serialize(copied, indent="\t", newl="\r\n")
+
+
+# -- who shares ------------------------------------------------------------------------------------
+
+def test_only_callers_that_read_nothing_but_the_text_share(tmp_path: Any, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The command and process_file/process_string share; expand_file/expand_string (whose
+    document the caller may change) and the reference's API, which returns a document, copy."""
+    import io
+
+    import xacro
+    from xacrokit import api
+    from xacrokit.cli import xacro_main
+    robot = tmp_path / "r.xacro"
+    robot.write_text(BODY)
+    asked: list[bool] = []
+    real = api._expand
+
+    def recording(*args: Any) -> Any:
+        asked.append(args[8])
+        return real(*args)
+    monkeypatch.setattr(api, "_expand", recording)
+    monkeypatch.chdir(tmp_path)
+    assert xacro_main(["r.xacro"], stdout=io.StringIO(), stderr=io.StringIO()) == 0
+    api.process_file("r.xacro")
+    api.process_string(BODY)
+    assert asked == [True, True, True]
+    asked.clear()
+    api.expand_file("r.xacro")
+    api.expand_string(BODY)
+    xacro.process_file("r.xacro")
+    assert asked == [False, False, False]
