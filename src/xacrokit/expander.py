@@ -21,6 +21,7 @@ from .source import Frame, Pos
 from .symbols import Scope, boolean, literal
 from .interpolate import RECENT_PLANS, eval_text, evaluate_compiled
 from . import subtree
+from .subtree import static_attributes, static_note
 
 XACRO = "xacro:"
 _SEQUENCES = (list, tuple)
@@ -99,7 +100,7 @@ class Expander:
         static = node.static
         if static is None:
             static = node.static = static_note(node) if node.build is not False else \
-                _static_attributes(node.attrs)
+                static_attributes(node.attrs)
         if static is not False:
             return dict(static) if static else {}
         attrs: dict[str, str] = {}
@@ -746,45 +747,6 @@ def _visible_macros(macros: Scope) -> list[tuple[str, Any]]:
                         found.setdefault(f"{key}.{inner}", item)
         scope = scope.parent
     return list(found.items())
-
-
-def static_note(node: Element) -> Any:
-    """The expander's note on a parsed element (Element.static): a StaticTree when its whole
-    subtree expands to a copy of itself, else its attributes when they are copied as they are,
-    else False. The notes of its children are made on the way, as far as they are looked at."""
-    attrs = _static_attributes(node.attrs)
-    if attrs is False or node.tag.startswith(XACRO):
-        return attrs
-    elements, last = 1, node.pos
-    for child in node.children:
-        kind = child.kind
-        if kind == ELEMENT:
-            if child.tag.startswith(XACRO):
-                return attrs
-            note = child.static
-            if note is None:
-                note = child.static = static_note(child)
-            if type(note) is not StaticTree:
-                return attrs
-            elements += note.elements
-            last = note.last
-        elif kind == TEXT:
-            if "$" in child.data:
-                return attrs
-        elif kind == COMMENT:
-            if "xacro:eval-comments" in child.data:
-                return attrs
-        elif kind == MARKER:
-            return attrs
-    return StaticTree(attrs, elements, last)
-
-
-def _static_attributes(attrs: dict[str, str]) -> Any:
-    """The attributes to copy as they are, or False when any needs evaluating or dropping."""
-    for name, value in attrs.items():
-        if "$" in value or name.startswith(XACRO) or name == "xmlns:xacro":
-            return False
-    return attrs
 
 
 def _short_repr(value: Any) -> str:

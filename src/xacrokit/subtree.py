@@ -8,6 +8,9 @@ the same evaluations, counts, limit checks, positions and errors, and the same h
 for its xacro tags (which are not compiled: a handler does what it does), without the walk's
 dispatch. A subtree with a comment that turns comment evaluation on is left to the walk.
 
+Also here: the note saying that a parsed subtree expands to a copy of itself (static_note,
+dom.StaticTree), which a text-only run puts into its document as it is, walked or compiled.
+
 The generated source holds no text of the document: every tag, attribute, value, node and
 position is a constant handed to the function, so nothing a file contains becomes code.
 """
@@ -18,7 +21,7 @@ TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable
 
-from .dom import CDATA, COMMENT, ELEMENT, PI, TEXT, Element, Text
+from .dom import CDATA, COMMENT, ELEMENT, MARKER, PI, TEXT, Element, StaticTree, Text
 from .errors import XacroError
 from .interpolate import eval_text
 from .memo import memoised
@@ -54,6 +57,7 @@ def compile_subtree(node: Element, handlers: dict[str, Callable[..., None]],
         "        policy = ctx.policy",
         "        quick_types, quick_int = policy.quick_text_types, policy.quick_int",
         "        max_out = ctx.options.max_output_bytes",
+        "        share = ctx.share_static",
         *(["        max_elements = ctx.options.max_elements"] if tags
           else [f"        ctx.elements += {elements}"]),
         *("        " + line for line in writer.lines),
@@ -116,6 +120,7 @@ class _Writer:
         # a static element's setting only shows if no later node sets it again before a
         # handler or the end could see it
         self.pending_here: str | None = None
+        self.copying = False   # writing the copy of a static child (see shared_child)
 
     def constant(self, value: Any) -> str:
         self.constants.append(value)
@@ -165,12 +170,36 @@ class _Writer:
                 self.lines.append(f"{handler}(x, {self.constant(child)}, {element}, macros, symbols, "
                                   f"{index < last})")
             elif kind == ELEMENT:
-                self.lines.append(f"{children}.append({self.element(child)})")
+                note = child.static
+                if note is None and not self.copying:
+                    note = child.static = static_note(child)
+                if type(note) is StaticTree and not self.copying:
+                    self.shared_child(children, child, note)
+                else:
+                    self.lines.append(f"{children}.append({self.element(child)})")
             elif kind == TEXT and "$" in child.data:
                 self.lines.append(f"{children}.append({self.evaluated_text(child)})")
             else:
                 self.lines.append(f"{children}.append({self.constant(child)})")
         return element
+
+    def shared_child(self, children: str, child: Element, note: StaticTree) -> None:
+        """A child whose subtree expands to a copy of itself: in a text-only run, the parsed
+        child itself goes in, as the walk does (Expander.expand_children); else it is copied.
+        Both leave ctx.here at its last element (the copy's pending setting)."""
+        node = self.constant(child)
+        if self.count_each:   # the walk copies it when its elements would cross the limit
+            self.lines += [f"if share and ctx.elements + {note.elements} <= max_elements:",
+                           f"    ctx.elements += {note.elements}"]
+        else:
+            self.lines.append("if share:")
+        self.lines += [f"    {children}.append({node})", "else:"]
+        start = len(self.lines)
+        self.copying = True
+        copy = self.element(child)
+        self.copying = False
+        self.lines[start:] = ["    " + line for line in self.lines[start:]]
+        self.lines.append(f"    {children}.append({copy})")
 
     def evaluated_attribute(self, node: str, name: str, value: str, pos: str) -> str:
         """Expander.eval_attributes for one value holding `$`: evaluated, written as text,
@@ -205,3 +234,42 @@ class _Writer:
             f"ctx.count_output(len({local}), {pos})",
         ]
         return f"Text({local}, {pos})"
+
+
+def static_note(node: Element) -> Any:
+    """The expander's note on a parsed element (Element.static): a StaticTree when its whole
+    subtree expands to a copy of itself, else its attributes when they are copied as they are,
+    else False. The notes of its children are made on the way, as far as they are looked at."""
+    attrs = static_attributes(node.attrs)
+    if attrs is False or node.tag.startswith(XACRO):
+        return attrs
+    elements, last = 1, node.pos
+    for child in node.children:
+        kind = child.kind
+        if kind == ELEMENT:
+            if child.tag.startswith(XACRO):
+                return attrs
+            note = child.static
+            if note is None:
+                note = child.static = static_note(child)
+            if type(note) is not StaticTree:
+                return attrs
+            elements += note.elements
+            last = note.last
+        elif kind == TEXT:
+            if "$" in child.data:
+                return attrs
+        elif kind == COMMENT:
+            if "xacro:eval-comments" in child.data:
+                return attrs
+        elif kind == MARKER:
+            return attrs
+    return StaticTree(attrs, elements, last)
+
+
+def static_attributes(attrs: dict[str, str]) -> Any:
+    """The attributes to copy as they are, or False when any needs evaluating or dropping."""
+    for name, value in attrs.items():
+        if "$" in value or name.startswith(XACRO) or name == "xmlns:xacro":
+            return False
+    return attrs

@@ -7,11 +7,11 @@ from typing import Any
 
 import pytest
 
-from xacrokit import loader
+from xacrokit import loader, subtree
 from xacrokit.api import expand_string, process_string
 from xacrokit.dom import ELEMENT, Document, Element, StaticTree
 from xacrokit.errors import XacroError
-from xacrokit.expander import static_note
+from xacrokit.subtree import static_note
 from xacrokit.memo import WeighedMemo
 from xacrokit.serializer import SerializeError, serialize
 from xacrokit.source import SourceFile
@@ -19,10 +19,14 @@ from xacrokit.source import SourceFile
 NS = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
 
 
-@pytest.fixture(autouse=True)
-def fresh_trees(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Trees parsed by one test are not shared with the next (their notes would be filled)."""
+@pytest.fixture(autouse=True, params=["walked", "compiled"])
+def fresh_trees(request: pytest.FixtureRequest, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Trees parsed by one test are not shared with the next (their notes would be filled);
+    every test runs walking the trees, and with every subtree compiled at its first use
+    (the generated code shares a static child as the walk does)."""
     monkeypatch.setattr(loader, "_parsed", WeighedMemo(loader.PARSED_BUDGET))
+    if request.param == "compiled":
+        monkeypatch.setattr(subtree, "HOT", 0)
 
 
 def first_element(text: str) -> Element:
@@ -61,6 +65,14 @@ BODY = (f'<robot {NS} name="r"><xacro:property name="p" value="2"/>'
         '<xacro:macro name="m" params="i"><link name="l${i}"><visual><geometry><box size="1 2 3"/>'
         '</geometry></visual></link><!-- kept --><gazebo><plugin name="x"><a>1</a><b/></plugin></gazebo>'
         '</xacro:macro><xacro:m i="1"/><xacro:m i="2"/><static><deep><deeper a="b"/></deep></static></robot>')
+
+
+# static children next to a macro call inside one compiled subtree: its elements are counted
+# one by one, so a shared child's are checked against the limit where the walk does it
+WITH_TAG = (f'<robot {NS} name="r"><xacro:macro name="n"><made/></xacro:macro>'
+            '<xacro:macro name="m" params="i"><link name="l${i}"><xacro:n/><visual><box size="1"/>'
+            '<box size="2"/></visual><xacro:n/><inertial><mass value="1"/></inertial></link>'
+            '</xacro:macro><xacro:m i="1"/><xacro:m i="2"/></robot>')
 
 
 def outputs(text: str, **settings: Any) -> tuple[Any, ...]:
@@ -102,9 +114,20 @@ def test_text_only_runs_print_what_copying_runs_print_again_and_again() -> None:
 
 
 @pytest.mark.parametrize("limit", range(1, 22))
-def test_the_element_limit_is_reported_at_the_same_element_either_way(limit: int) -> None:
-    shared, copied = outputs(BODY, max_elements=limit)
+@pytest.mark.parametrize("body", [BODY, WITH_TAG], ids=["plain", "with-tag"])
+def test_the_element_limit_is_reported_at_the_same_element_either_way(limit: int, body: str) -> None:
+    shared, copied = outputs(body, max_elements=limit)
     assert shared == copied
+
+
+def test_a_compiled_subtree_shares_its_static_children_in_text_only_runs() -> None:
+    for _ in range(2):   # compiled at the first use, run at the second
+        shared = expand_string(WITH_TAG, "t.xacro", text_only=True)
+        copied = expand_string(WITH_TAG, "t.xacro", text_only=False)
+    parsed = {id(node) for node in walk(loader.parse_shared(SourceFile("t.xacro", WITH_TAG)).root)}
+    assert {n.tag for n in walk(shared.document.root) if id(n) in parsed} == {"made", "visual", "box", "inertial", "mass"}
+    assert not any(id(node) in parsed for node in walk(copied.document.root))
+    assert shared.text == copied.text and shared.context.here == copied.context.here
 
 
 def test_the_parsed_tree_is_left_as_it_was() -> None:
