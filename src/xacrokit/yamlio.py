@@ -9,6 +9,8 @@ if TYPE_CHECKING:
     from typing import Any, Callable, Iterator
 
 
+from .memo import WeighedMemo
+
 # tag -> factor to the base unit (radians, metres)
 UNIT_TAGS: dict[str, float] = {
     "!radians": 1.0,
@@ -92,6 +94,14 @@ def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
     return fast
 
 
+# Plain documents already read, by text, with their size: a memo of a pure function (like the
+# parsed trees). A document with unit tags is read every time (a tag's expression is
+# evaluated where it is loaded), and what is kept is never handed out: each load gets a copy
+# (aliases still share), since `${}` may change the data it is given (`.pop()`).
+PLAIN_BUDGET = 1024 * 1024   # characters of YAML text kept per generation
+_plain_read = WeighedMemo(PLAIN_BUDGET)
+
+
 def load(text: str, loader: type | Callable[[], type], max_items: int,
          evaluate_unit: Callable[[str], Any] | None = None) -> Any:
     """The document's data, wrapped; refused when aliases expand it past `max_items`.
@@ -99,15 +109,56 @@ def load(text: str, loader: type | Callable[[], type], max_items: int,
     With `evaluate_unit` (the unit tags' callback), a plain block document is read without
     PyYAML (yamlplain); `loader` (a loader class, or a function making one) reads the rest.
     """
+    if evaluate_unit is not None:
+        known = _plain_read.get(text)
+        if known is not None:
+            _check_size(known[1], max_items)
+            return wrap(_copied(known[0]))
     from .yamlplain import NOT_PLAIN, read_plain   # only when a document loads YAML
-    data = NOT_PLAIN if evaluate_unit is None else read_plain(text, UNIT_TAGS, evaluate_unit)
-    if data is NOT_PLAIN:
+    tagged: list[str] = []
+
+    def evaluate_tagged(expression: str) -> Any:
+        tagged.append(expression)
+        return evaluate_unit(expression)   # type: ignore[misc]
+
+    data = NOT_PLAIN if evaluate_unit is None else read_plain(text, UNIT_TAGS, evaluate_tagged)
+    plain = data is not NOT_PLAIN
+    if not plain:
         data = _load_with_pyyaml(text, loader if isinstance(loader, type) else loader())
     size = expanded_size(data, max_items)
+    _check_size(size, max_items)
+    if plain and not tagged:
+        _plain_read.put(text, (data, size), len(text))
+        data = _copied(data)
+    return wrap(data)
+
+
+def _check_size(size: int, max_items: int) -> None:
     if size > max_items:
         raise ValueError(f"the YAML data expands to more than {max_items} items "
                          "(through aliases) (--max-collection)")
-    return wrap(data)
+
+
+def _copied(item: Any, copies: dict[int, Any] | None = None) -> Any:
+    """A copy of plain data (dicts, lists and scalars); a value an alias shares stays shared."""
+    kind = type(item)
+    if kind is not dict and kind is not list:
+        return item
+    if copies is None:
+        copies = {}
+    known = copies.get(id(item))
+    if known is not None:
+        return known
+    copy: Any
+    if kind is dict:
+        copy = copies[id(item)] = {}
+        for key, value in item.items():
+            copy[key] = _copied(value, copies)
+    else:
+        copy = copies[id(item)] = []
+        for value in item:
+            copy.append(_copied(value, copies))
+    return copy
 
 
 def _load_with_pyyaml(text: str, loader: type) -> Any:

@@ -8,6 +8,8 @@ from typing import Any, Callable
 import pytest
 import yaml
 
+from xacrokit import yamlio
+
 from xacrokit.yamlio import UNIT_TAGS, YamlDict, YamlList, expanded_size, load, make_loader, wrap
 
 LIMIT = 1000
@@ -286,3 +288,53 @@ def test_a_malformed_file_fails_with_the_pure_loaders_message() -> None:
         load(text, getattr(fast, "pure", fast), 1000)
     assert str(fast_error.value) == str(pure_error.value)
     assert "expected ',' or ']'" in str(fast_error.value)
+
+
+# -- plain documents read once ----------------------------------------------------------------------
+
+def _fresh_memo(monkeypatch: pytest.MonkeyPatch) -> None:
+    from xacrokit.memo import WeighedMemo
+    monkeypatch.setattr(yamlio, "_plain_read", WeighedMemo(yamlio.PLAIN_BUDGET))
+
+
+def _no_unit(text: str) -> Any:
+    raise AssertionError("no unit tag here")
+
+
+PLAIN = "arm:\n  length: 0.5\n  joints: [a, b]\nbase: &b\n  mass: 2\nspare: *b\n"
+
+
+def test_a_plain_document_is_read_once_and_each_load_gets_its_own_copy(monkeypatch: pytest.MonkeyPatch) -> None:
+    from xacrokit import yamlplain
+    _fresh_memo(monkeypatch)
+    reads: list[str] = []
+    real = yamlplain.read_plain
+    monkeypatch.setattr(yamlplain, "read_plain", lambda text, *a: reads.append(text) or real(text, *a))
+    first = yamlio.load(PLAIN, lambda: None, 1000, _no_unit)
+    dict.get(dict.get(first, "arm"), "joints").pop()   # `${}` may change what it is given
+    second = yamlio.load(PLAIN, lambda: None, 1000, _no_unit)
+    assert reads == [PLAIN]
+    assert second.arm.joints == ["a", "b"] and first.arm.joints == ["a"]
+    # an alias still names the same value as its anchor, in every copy
+    assert dict.get(second, "spare") is dict.get(second, "base")
+    assert dict.get(second, "base") is not dict.get(first, "base")
+
+
+def test_a_kept_document_is_still_refused_over_the_item_limit(monkeypatch: pytest.MonkeyPatch) -> None:
+    _fresh_memo(monkeypatch)
+    yamlio.load(PLAIN, lambda: None, 1000, _no_unit)
+    with pytest.raises(ValueError, match="more than 3 items"):
+        yamlio.load(PLAIN, lambda: None, 3, _no_unit)
+
+
+def test_a_document_with_unit_tags_is_read_every_time(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A tag's expression is evaluated where the document is loaded: never kept."""
+    _fresh_memo(monkeypatch)
+    evaluated: list[str] = []
+
+    def unit(text: str) -> Any:
+        evaluated.append(text)
+        return len(evaluated)
+    text = "angle: !degrees 90\n"
+    assert yamlio.load(text, lambda: None, 1000, unit)["angle"] != yamlio.load(text, lambda: None, 1000, unit)["angle"]
+    assert evaluated == ["90", "90"]
