@@ -77,6 +77,7 @@ class Text:
 
     __slots__ = ("data", "pos")
     kind = TEXT
+    blank = False   # known to be whitespace only, without looking (see Blank)
 
     def __init__(self, data: str, pos: Pos | None = None) -> None:
         self.data = data
@@ -84,6 +85,14 @@ class Text:
 
     def __repr__(self) -> str:
         return f"Text({self.data!r})"
+
+
+class Blank(Text):
+    """Whitespace-only source text (indentation): the loader's shared node, which the
+    serializer skips between elements without looking at its text."""
+
+    __slots__ = ()
+    blank = True
 
 
 class Marker(Text):

@@ -14,7 +14,7 @@ TYPE_CHECKING = False
 if TYPE_CHECKING:
     from typing import Any
 
-from .dom import (CDATA, TEXT, CData, Comment, Doctype, Document, Element,
+from .dom import (CDATA, TEXT, Blank, CData, Comment, Doctype, Document, Element,
                   ProcessingInstruction, Text)
 from .errors import fail
 from .memo import WeighedMemo
@@ -215,7 +215,7 @@ class _Builder:
                 # position (only a text that is evaluated can fail, and nothing changes it)
                 node = spaces.get(data)
                 if node is None:
-                    node = spaces[data] = Text(data)
+                    node = spaces[data] = Blank(data)
                 children.append(node)
             else:
                 children.append(Text(data, Pos(source, parser.CurrentLineNumber,

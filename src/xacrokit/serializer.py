@@ -101,6 +101,8 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
             kind = element.kind
             if kind != ELEMENT:
                 if kind == TEXT or kind == MARKER:
+                    if element.blank:   # indentation between elements
+                        continue
                     data = element.data
                     if data and not data.isspace():
                         text = escape(f"{inner}{data}{newl}")

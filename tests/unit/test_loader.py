@@ -442,3 +442,12 @@ def test_read_bytes_with_a_stale_size_still_gives_the_whole_file(tmp_path: Path,
     content = b"<robot name='r'/>\n"   # 18 bytes
     path.write_bytes(content)
     assert read_bytes(str(path), told) == content
+
+
+def test_indentation_is_one_shared_blank_node_per_distinct_run() -> None:
+    from xacrokit.dom import Blank
+    document = parse_source(SourceFile("r.xacro", "<r>\n  <a/>\n  <b/>\n  <c>x</c>\n</r>"))
+    spaces = [c for c in document.root.children if c.kind != 1]
+    assert all(type(c) is Blank for c in spaces)
+    assert spaces[0] is spaces[1] is spaces[2] and spaces[3].data == "\n"
+    assert type(document.root.elements()[2].children[0]) is not Blank   # text with content

@@ -272,3 +272,11 @@ def test_refusal_is_monotonic_in_the_limit() -> None:
             refused.append(True)
     assert refused[0] and not refused[-1]
     assert refused == sorted(refused, reverse=True)
+
+
+def test_indentation_nodes_are_skipped_between_elements_and_written_alone() -> None:
+    """The loader's shared indentation (dom.Blank) is skipped like any whitespace text between
+    elements, and is an element's one-line content when it is its only child."""
+    from xacrokit.dom import Blank
+    assert body(Element("a", {}, [Blank("\n  "), Element("b"), Blank("\n")])) == "<a>\n  <b/>\n</a>\n"
+    assert body(Element("a", {}, [Blank(" ")])) == "<a> </a>\n"
