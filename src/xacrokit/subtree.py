@@ -23,7 +23,7 @@ if TYPE_CHECKING:
 
 from .dom import CDATA, COMMENT, ELEMENT, MARKER, PI, TEXT, Element, StaticTree, Text
 from .errors import XacroError
-from .interpolate import eval_text
+from .interpolate import _reraise, eval_text, evaluate_compiled, plan_of
 from .memo import memoised
 
 XACRO = "xacro:"
@@ -73,8 +73,9 @@ def _factory(source: str) -> Callable[[tuple], Callable[..., Element]]:
     shape (its constants are passed in), so subtrees of one shape share one compilation:
     compiling is ~6 µs per line, the cost of a few dozen walks of the subtree."""
     namespace: dict[str, Any] = {"Element": Element, "Text": Text, "XacroError": XacroError,
-                                 "eval_text": eval_text, "str": str, "type": type, "len": len,
-                                 "int": int, "__builtins__": {}}
+                                 "eval_text": eval_text, "evaluate_compiled": evaluate_compiled,
+                                 "reraise": _reraise, "Exception": Exception, "str": str,
+                                 "type": type, "len": len, "int": int, "__builtins__": {}}
     exec(compile(source, "<xacrokit subtree>", "exec"), namespace)   # noqa: S102 - our own code
     return namespace["_make"]
 
@@ -205,9 +206,21 @@ class _Writer:
         """Expander.eval_attributes for one value holding `$`: evaluated, written as text,
         errors located at the attribute, counted against the output limit."""
         local = self.name("v")
+        self.lines.append("try:")
+        plan = plan_of(value)   # what eval_text would look up (a pure function of the text)
+        if type(plan) is tuple and plan[0].name is not None:
+            # a lone ${name}: the scope's lookup, as interpolate.evaluate_compiled does it
+            compiled, token = self.constant(plan[0]), self.constant(plan[1])
+            self.lines += ["    try:",
+                           f"        {local} = symbols[{self.constant(plan[0].name)}]",
+                           "    except Exception as exc:",
+                           f"        reraise(exc, {compiled}, {token}, symbols)"]
+        elif type(plan) is tuple:   # a lone ${expr}: what eval_text does with its plan
+            self.lines.append(f"    {local} = evaluate_compiled({self.constant(plan[0])}, "
+                              f"{self.constant(plan[1])}, symbols, ctx)")
+        else:
+            self.lines.append(f"    {local} = eval_text({self.constant(value)}, symbols, ctx)")
         self.lines += [
-            "try:",
-            f"    {local} = eval_text({self.constant(value)}, symbols, ctx)",
             f"    kind = type({local})",
             "    if kind is not str:",
             f"        if kind in quick_types or (kind is int and -quick_int < {local} < quick_int):",

@@ -85,8 +85,8 @@ def test_an_expanded_block_is_never_compiled() -> None:
 
 
 def test_subtrees_of_one_shape_share_one_compilation() -> None:
-    first = compiled(parsed(f'<r {NS}><a n="${{x}}"><b v="1"/></a></r>'))
-    second = compiled(parsed(f'<r {NS}><q m="k_${{y}}"><z w="2"/></q></r>'))
+    first = compiled(parsed(f'<r {NS}><a n="k_${{x}}"><b v="1"/></a></r>'))
+    second = compiled(parsed(f'<r {NS}><q m="j_${{y}}"><z w="2"/></q></r>'))
     assert isinstance(first, tuple) and isinstance(second, tuple)
     assert first[0].__code__ is second[0].__code__
 
@@ -172,6 +172,8 @@ PLAIN_ERRORS = [
     '<a><b/>text ${nope} text</a>',               # in a text
     '<a><b v="${i + \'s\'}"/></a>',               # a type error
     '<a><b v="${undefined_one}" w="${x.y}"/></a>',
+    # a lone name whose lazy property fails when it is looked up
+    '<xacro:property name="q" value="${1/0}"/><a><b v="${p}" w="${q}"/></a>',
 ]
 
 
