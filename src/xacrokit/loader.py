@@ -33,16 +33,21 @@ def read_source(path: str, display: str | None = None, record: Any = None,
     raw = read_bytes(path, size)
     if record is not None:
         record.read(path, raw)
+    return decoded(raw, display or path)
+
+
+def decoded(raw: bytes, name: str) -> SourceFile:
+    """A file's bytes as the reference reads them (text mode, UTF-8), named `name`."""
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
         line = raw[: exc.start].count(b"\n") + 1
-        source = SourceFile(display or path, raw.decode("utf-8", "replace"))
+        source = SourceFile(name, raw.decode("utf-8", "replace"))
         fail(f"file is not valid UTF-8 ({exc.reason} at byte {exc.start})", Pos(source, line, 1))
     # Text mode in the reference turns \r\n and lone \r into \n before the parser sees them.
     if "\r" in text:
         text = text.replace("\r\n", "\n").replace("\r", "\n")
-    return SourceFile(display or path, text)
+    return SourceFile(name, text)
 
 
 _READ_FLAGS = os.O_RDONLY | getattr(os, "O_BINARY", 0) | getattr(os, "O_CLOEXEC", 0)
@@ -92,30 +97,42 @@ def parse_source(source: SourceFile, stack: Frame | None = None) -> Document:
 
 def parse_file(path: str, display: str | None = None, stack: Frame | None = None,
                record: Any = None, size: int | None = None) -> Document:
-    return parse_shared(read_source(path, display, record, size), stack)
+    """parse_shared of a file (read_source's arguments); a file read again with the same
+    bytes gets its tree back without being decoded and compared as text."""
+    raw = read_bytes(path, size)
+    if record is not None:
+        record.read(path, raw)
+    name = display or path
+    known = _parsed.get(name)
+    if known is not None and known[0] == raw:
+        return known[2]
+    return parse_shared(decoded(raw, name), stack, raw)
 
 
 # Trees of parsed files, shared by the expansions of this process (a memo of a pure function,
 # like the compiled expressions): the expander never changes a source tree, so a file read
 # again with the same name and text has the same tree. Files are still read every time, so a
-# changed file is parsed anew. The budget is in characters of source (PR2's 53 files have
+# changed file is parsed anew. One entry per name: (bytes, text, tree). The budget is in characters of source (PR2's 53 files have
 # 160,000); a tree takes ~9 bytes per character, so the two generations hold at most ~36 MB,
 # and a file is kept only if a run of it needed that much anyway.
 PARSED_BUDGET = 2 * 1024 * 1024
 _parsed = WeighedMemo(PARSED_BUDGET)
 
 
-def parse_shared(source: SourceFile, stack: Frame | None = None) -> Document:
-    """parse_source, reusing the tree of an earlier parse of the same name and text.
+def parse_shared(source: SourceFile, stack: Frame | None = None, raw: bytes | None = None) -> Document:
+    """parse_source, reusing the tree of an earlier parse of the same name and text (`raw`:
+    the bytes the text was read from, kept for parse_file's comparison).
 
     Only for readers that never change the tree (the expander); a tree from parse_source
     belongs to its caller alone.
     """
-    key = (source.path, source.text)
-    document = _parsed.get(key)
-    if document is None:
-        document = parse_source(source, stack)
-        _parsed.put(key, document, len(source.text))
+    known = _parsed.get(source.path)   # (bytes or None, text, tree): one per name
+    if known is not None and known[1] == source.text:
+        if raw is not None and known[0] != raw:
+            _parsed.put(source.path, (raw, known[1], known[2]), len(source.text))
+        return known[2]
+    document = parse_source(source, stack)
+    _parsed.put(source.path, (raw, source.text, document), len(source.text))
     return document
 
 

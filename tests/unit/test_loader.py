@@ -385,6 +385,26 @@ def test_parse_file_shares_trees_and_reads_the_file_every_time(tmp_path: Path) -
     assert parse_file(str(path)) is not first
 
 
+def test_a_file_read_again_with_the_same_bytes_is_not_decoded_again(tmp_path: Path,
+                                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    from xacrokit import loader
+    path = tmp_path / "robot.xacro"
+    text = unique_text("r").replace("><c/>", ">\n<c/>\n")
+    path.write_bytes(text.encode())
+    decoded: list[str] = []
+    real = loader.decoded
+    monkeypatch.setattr(loader, "decoded", lambda raw, name: decoded.append(name) or real(raw, name))
+    first = parse_file(str(path))
+    assert parse_file(str(path)) is first and decoded == [str(path)]
+    # other bytes, the same text (line ends are read as \n): decoded, and the same tree
+    path.write_bytes(text.replace("\n", "\r\n").encode())
+    assert parse_file(str(path)) is first and len(decoded) == 2
+    assert parse_file(str(path)) is first and len(decoded) == 2
+    # shown under another name: its own tree (positions name the file as shown)
+    other = parse_file(str(path), "shown.xacro")
+    assert other is not first and other.root.pos.path == "shown.xacro"
+
+
 def test_parse_source_always_makes_a_new_tree() -> None:
     """A tree from parse_source belongs to its caller alone, who may change it."""
     source = SourceFile("robot.xacro", unique_text("r"))
