@@ -251,9 +251,11 @@ def process_doc(doc: minidom.Document, mappings: Mapping[str, Any] | None = None
 def process_file(input_file_name: Any, **kwargs: Any) -> minidom.Document:
     """Expand a file and return the document (with the xacro banner), as the reference does."""
     try:
+        # text_only: the document is only written out or copied into minidom nodes, never
+        # handed out or changed itself (see _LazyDocument)
         result = expand_file(os.fspath(input_file_name), kwargs.get("mappings"),
                              root_dir=kwargs.get("root_dir"), on_warning=_print_diagnostic,
-                             verbosity=kwargs.get("verbosity", 1))
+                             verbosity=kwargs.get("verbosity", 1), text_only=True)
         return _LazyDocument(result.document)
     except XacroError as err:
         raise XacroException.wrap(err) from None

@@ -183,8 +183,9 @@ def test_other_indentations_are_written_out() -> None:
 # -- who shares ------------------------------------------------------------------------------------
 
 def test_only_callers_that_read_nothing_but_the_text_share(tmp_path: Any, monkeypatch: pytest.MonkeyPatch) -> None:
-    """The command and process_file/process_string share; expand_file/expand_string (whose
-    document the caller may change) and the reference's API, which returns a document, copy."""
+    """The command, process_file/process_string and the reference's process_file (whose
+    document is written out or copied into minidom nodes) share; expand_file/expand_string,
+    whose document the caller may change, copy."""
     import io
 
     import xacro
@@ -203,9 +204,26 @@ def test_only_callers_that_read_nothing_but_the_text_share(tmp_path: Any, monkey
     assert xacro_main(["r.xacro"], stdout=io.StringIO(), stderr=io.StringIO()) == 0
     api.process_file("r.xacro")
     api.process_string(BODY)
-    assert asked == [True, True, True]
+    xacro.process_file("r.xacro")
+    assert asked == [True, True, True, True]
     asked.clear()
     api.expand_file("r.xacro")
     api.expand_string(BODY)
-    xacro.process_file("r.xacro")
-    assert asked == [False, False, False]
+    assert asked == [False, False]
+
+
+def test_the_reference_api_document_changed_by_its_user_leaves_the_parsed_trees_alone(
+        tmp_path: Any, monkeypatch: pytest.MonkeyPatch) -> None:
+    """xacro.process_file shares static subtrees: changing the minidom document it returns
+    changes minidom's copies, never the trees later runs share."""
+    import xacro
+    (tmp_path / "r.xacro").write_text(BODY)
+    monkeypatch.chdir(tmp_path)
+    expected = process_string(BODY, "r.xacro")
+    doc = xacro.process_file("r.xacro")
+    for element in doc.getElementsByTagName("box"):
+        element.setAttribute("size", "changed")
+        element.appendChild(doc.createTextNode("more"))
+    assert "changed" in doc.toprettyxml(indent="  ")
+    assert xacro.process_file("r.xacro").toprettyxml(indent="  ") == expected
+    assert process_string(BODY, "r.xacro") == expected
