@@ -24,7 +24,7 @@ class Element:
     produced an output element (None for source elements and for top-level output).
     """
 
-    __slots__ = ("tag", "attrs", "children", "pos", "frame", "static", "build")
+    __slots__ = ("tag", "attrs", "children", "pos", "frame", "static", "build", "read")
     kind = ELEMENT
 
     def __init__(self, tag: str, attrs: dict[str, Any] | None = None,
@@ -43,6 +43,9 @@ class Element:
         # subtree was expanded (an int; the loader starts it at 0), then its compiled
         # (build, elements) or None (walked); False for every element made otherwise
         self.build: Any = False
+        # the expander's note on a parsed xacro tag: its attributes as its handler reads them
+        # (values, unknown names), or None
+        self.read: Any = None
 
     def elements(self) -> list[Element]:
         return [c for c in self.children if c.kind == ELEMENT]

@@ -648,8 +648,23 @@ class Expander:
             raise self._locate(err, node, attribute)
 
     def attributes(self, node: Element, required: list[str], optional: list[str],
-                   check: bool = True) -> list[Any]:
-        """Required and optional attributes of a xacro tag; unknown ones draw a warning."""
+                   check: bool = True) -> tuple[Any, ...]:
+        """Required and optional attributes of a xacro tag; unknown ones draw a warning.
+
+        A parsed tag keeps what was read (Element.read): its attributes never change, and its
+        tag always goes to the same handler, asking for the same names."""
+        read = node.read
+        if read is None:
+            read = self._read_attributes(node, required, optional, check)
+            if node.build is not False:
+                node.read = read
+        values, extra = read
+        if extra:
+            self.ctx.warn(f"{node.tag}: unknown attribute(s): {', '.join(extra)}", node.pos)
+        return values
+
+    def _read_attributes(self, node: Element, required: list[str], optional: list[str],
+                         check: bool) -> tuple[tuple[Any, ...], list[str]]:
         attrs = node.attrs
         values: list[Any] = []
         for name in required:
@@ -658,12 +673,11 @@ class Expander:
                      hint=f'write <{node.tag} {name}="..."/>')
             values.append(attrs[name])
         values.extend(attrs.get(name) for name in optional)
+        extra: list[str] = []
         if check:
             allowed = required + optional
             extra = [a for a in attrs if a not in allowed and not a.startswith("xmlns:")]
-            if extra:
-                self.ctx.warn(f"{node.tag}: unknown attribute(s): {', '.join(extra)}", node.pos)
-        return values
+        return tuple(values), extra
 
     def import_namespaces(self, container: Element, attrs: dict[str, str], node: Element) -> None:
         """Lift xmlns declarations of an included root or macro body onto the parent element."""

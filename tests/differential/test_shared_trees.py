@@ -26,9 +26,10 @@ from xacrokit.dom import Element
 from xacrokit.memo import WeighedMemo
 from xacrokit.source import Pos
 
-# Element.static and Element.build are the expander's notes (what the attributes are; how often
-# the subtree was expanded, then its compiled form), filled in as it goes.
-EXPANDER_NOTES = {"static", "build"}
+# Element.static, .build and .read are the expander's notes (what the attributes are; how often
+# the subtree was expanded, then its compiled form; what a xacro tag's handler read), filled in
+# as it goes.
+EXPANDER_NOTES = {"static", "build", "read"}
 
 
 def snapshot(node: Any) -> Any:

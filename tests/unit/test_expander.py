@@ -153,6 +153,18 @@ def test_property_unknown_attribute_warns() -> None:
         "xacro:property: unknown attribute(s): bogus"]
 
 
+def test_what_a_tag_read_is_kept_and_its_warning_and_error_come_every_time() -> None:
+    """A parsed tag keeps its attributes as read (Element.read), for later uses and runs;
+    the unknown-attribute warning is still given at each use, a missing one still fails."""
+    body = ('<xacro:macro name="m"><xacro:property name="a" value="1" bogus="x"/></xacro:macro>'
+            '<xacro:m/><xacro:m/>')
+    for _ in range(2):   # the second run shares the parsed tree, notes and all
+        assert warnings_of(body) == ["xacro:property: unknown attribute(s): bogus"] * 2
+    missing = '<xacro:macro name="m"><xacro:property value="1"/></xacro:macro><xacro:m/>'
+    for _ in range(2):
+        assert "missing attribute 'name'" in str(fails(missing))
+
+
 @pytest.mark.parametrize("name, message", [
     ("1a", "Property names must be valid python identifiers: 1a"),
     ("class", "Property names must be valid python identifiers: class"),
