@@ -260,7 +260,8 @@ class Expander:
                  hint="use letters, digits and underscores, not starting with a digit or a keyword")
         if name.startswith("__"):
             fail(f"Property names must not start with double underscore:{name}", self.at(node, "name"))
-        removing = self.condition(node, "remove", remove or "false", table, remove)
+        # not written (or empty): what the condition of "false" (of "true" below) always is
+        removing = self.condition(node, "remove", remove, table, remove) if remove else False
         if (value is not None) + (default is not None) + bool(removing) > 1:
             fail(f"Property attributes default, value, and remove are mutually exclusive: {name}",
                  node.pos, hint="give a property one of value=, default= or remove=")
@@ -277,7 +278,7 @@ class Expander:
         if value is None:
             name = "**" + name
             stored = node   # a block property: its children, expanded where it is inserted
-        lazy_eval = self.condition(node, "lazy_eval", lazy or "true", table, lazy)
+        lazy_eval = self.condition(node, "lazy_eval", lazy, table, lazy) if lazy else True
         target = table
         if scope == "global":
             target = table.top()
@@ -642,8 +643,10 @@ class Expander:
 
     def evaluate(self, node: Element, attribute: str, text: str, symbols: Scope) -> Any:
         """Evaluate one attribute's text; an error is located at that attribute."""
+        if "$" not in text:   # plain text, as eval_text would give it back
+            return text
         try:
-            return self.ctx.eval_text(text, symbols)
+            return eval_text(text, symbols, self.ctx)
         except XacroError as err:
             raise self._locate(err, node, attribute)
 

@@ -153,6 +153,12 @@ def test_property_unknown_attribute_warns() -> None:
         "xacro:property: unknown attribute(s): bogus"]
 
 
+@pytest.mark.parametrize("attribute", ['remove=""', 'lazy_eval=""', 'remove="false"', 'lazy_eval="true"'])
+def test_property_empty_or_default_conditions_mean_what_leaving_them_out_means(attribute: str) -> None:
+    written = out(f'<xacro:property name="a" value="1" {attribute}/><link name="l${{a}}"/>')
+    assert written == out('<xacro:property name="a" value="1"/><link name="l${a}"/>')
+
+
 def test_what_a_tag_read_is_kept_and_its_warning_and_error_come_every_time() -> None:
     """A parsed tag keeps its attributes as read (Element.read), for later uses and runs;
     the unknown-attribute warning is still given at each use, a missing one still fails."""
