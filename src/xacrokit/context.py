@@ -363,7 +363,8 @@ class Context:
             for index in range(len(holder) - 1, -1, -1):
                 if holder[index] is marker:
                     del holder[index]
-                    self._shift_floors(holder, index)
+                    if self.floors:
+                        self._shift_floors(holder, index)
                     break
             self.marker_list = None
         self.marker_generation += 1
@@ -371,17 +372,12 @@ class Context:
 
     def _shift_floors(self, holder: list, index: int) -> None:
         """A node before some expansions' starts left the list: they start one earlier."""
-        floors = self.floors.get(id(holder)) if self.floors else None
+        floors = self.floors.get(id(holder))
         if floors:
             at = len(floors) - 1
             while at >= 0 and floors[at] > index:
                 floors[at] -= 1
                 at -= 1
-
-    def place_marker(self, generation: int, children: list) -> None:
-        if generation == self.marker_generation and self.marker_list is None:
-            children.append(self.marker)
-            self.marker_list = children
 
     def adopt(self, source: list, target: list) -> None:
         """Move `source`'s nodes to the end of `target`, keeping track of the marker."""

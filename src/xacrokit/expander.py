@@ -232,8 +232,13 @@ class Expander:
         return None
 
     def finish(self, generation: int | None, out: list) -> None:
+        """Put the marker after a xacro tag's output, if no later tag took it meanwhile
+        (`generation`: what Context.move_marker gave when it took the marker out)."""
         if generation is not None:
-            self.ctx.place_marker(generation, out)
+            ctx = self.ctx
+            if generation == ctx.marker_generation and ctx.marker_list is None:
+                out.append(ctx.marker)
+                ctx.marker_list = out
 
     # -- handlers ---------------------------------------------------------------------------
 
