@@ -43,8 +43,8 @@ class Element:
         # subtree was expanded (an int; the loader starts it at 0), then its compiled
         # (build, elements) or None (walked); False for every element made otherwise
         self.build: Any = False
-        # the expander's note on a parsed xacro tag: its attributes as its handler reads them
-        # (values, unknown names), or None
+        # the expander's note on a parsed xacro tag: True once its handler found no unknown
+        # attribute on it (Expander.attributes)
         self.read: Any = None
 
     def elements(self) -> list[Element]:

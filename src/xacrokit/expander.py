@@ -656,36 +656,30 @@ class Expander:
             raise self._locate(err, node, attribute)
 
     def attributes(self, node: Element, required: list[str], optional: list[str],
-                   check: bool = True) -> tuple[Any, ...]:
+                   check: bool = True) -> list[Any]:
         """Required and optional attributes of a xacro tag; unknown ones draw a warning.
 
-        A parsed tag keeps what was read (Element.read): its attributes never change, and its
-        tag always goes to the same handler, asking for the same names."""
-        read = node.read
-        if read is None:
-            read = self._read_attributes(node, required, optional, check)
-            if node.build is not False:
-                node.read = read
-        values, extra = read
-        if extra:
-            self.ctx.warn(f"{node.tag}: unknown attribute(s): {', '.join(extra)}", node.pos)
-        return values
-
-    def _read_attributes(self, node: Element, required: list[str], optional: list[str],
-                         check: bool) -> tuple[tuple[Any, ...], list[str]]:
+        A parsed tag found to have no unknown attribute is not looked at again for them
+        (Element.read): its attributes never change, and its tag always goes to the same
+        handler, asking for the same names."""
         attrs = node.attrs
         values: list[Any] = []
         for name in required:
-            if name not in attrs:
+            value = attrs.get(name)
+            if value is None:
                 fail(f"{node.tag}: missing attribute '{name}'", node.pos, stack=self.ctx.frame,
                      hint=f'write <{node.tag} {name}="..."/>')
-            values.append(attrs[name])
-        values.extend(attrs.get(name) for name in optional)
-        extra: list[str] = []
-        if check:
+            values.append(value)
+        for name in optional:
+            values.append(attrs.get(name))
+        if check and node.read is not True:
             allowed = required + optional
             extra = [a for a in attrs if a not in allowed and not a.startswith("xmlns:")]
-        return tuple(values), extra
+            if extra:
+                self.ctx.warn(f"{node.tag}: unknown attribute(s): {', '.join(extra)}", node.pos)
+            elif node.build is not False:
+                node.read = True
+        return values
 
     def import_namespaces(self, container: Element, attrs: dict[str, str], node: Element) -> None:
         """Lift xmlns declarations of an included root or macro body onto the parent element."""

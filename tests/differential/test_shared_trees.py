@@ -27,8 +27,8 @@ from xacrokit.memo import WeighedMemo
 from xacrokit.source import Pos
 
 # Element.static, .build and .read are the expander's notes (what the attributes are; how often
-# the subtree was expanded, then its compiled form; what a xacro tag's handler read), filled in
-# as it goes.
+# the subtree was expanded, then its compiled form; whether a xacro tag's attributes were
+# checked), filled in as it goes.
 EXPANDER_NOTES = {"static", "build", "read"}
 
 

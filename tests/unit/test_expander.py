@@ -160,8 +160,8 @@ def test_property_empty_or_default_conditions_mean_what_leaving_them_out_means(a
 
 
 def test_what_a_tag_read_is_kept_and_its_warning_and_error_come_every_time() -> None:
-    """A parsed tag keeps its attributes as read (Element.read), for later uses and runs;
-    the unknown-attribute warning is still given at each use, a missing one still fails."""
+    """A parsed tag found without unknown attributes is not checked again (Element.read);
+    one with an unknown attribute still warns at each use, a missing one still fails."""
     body = ('<xacro:macro name="m"><xacro:property name="a" value="1" bogus="x"/></xacro:macro>'
             '<xacro:m/><xacro:m/>')
     for _ in range(2):   # the second run shares the parsed tree, notes and all
