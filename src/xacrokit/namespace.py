@@ -154,7 +154,7 @@ def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
         symbols[name] = deprecated(xacro[name], name, "xacro")
     own = [python["range"], symbols["sorted"], symbols["range"], *xacro.values(),
            symbols["load_yaml"], symbols["abs_filename"], symbols["dotify"]]
-    return symbols, shared_ids.union(id(f) for f in own if callable(f))
+    return symbols, shared_ids.union(map(id, own))   # all of them are callable
 
 
 def ours(func: Callable[..., Any]) -> Callable[..., Any]:
