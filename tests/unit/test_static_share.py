@@ -11,10 +11,10 @@ from xacrokit import loader, subtree
 from xacrokit.api import expand_string, process_string
 from xacrokit.dom import ELEMENT, Document, Element, StaticTree
 from xacrokit.errors import XacroError
-from xacrokit.subtree import static_note
 from xacrokit.memo import WeighedMemo
 from xacrokit.serializer import SerializeError, serialize
 from xacrokit.source import SourceFile
+from xacrokit.subtree import static_note
 
 NS = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
 
