@@ -79,10 +79,15 @@ def write_node(node: object, out: list[str], indent: str, addindent: str, newl: 
         _write_doctype(node, out, newl)
 
 
+# The longest text of a static subtree kept on it for reuse: a longer one is written each time
+# (it is as long as the output limit lets it be, and kept texts live as long as parsed trees).
+REUSE_MAX = 64 * 1024
+
+
 def _write_element(root: Element, out: list[str], indent: str, addindent: str, newl: str,
-                   limit: int | None = None, reuse: bool = True) -> int:
+                   limit: int | None = None, reuse: bool = True, size: int = 0) -> int:
     """Write an element and its subtree (iteratively, so any depth works); returns what the
-    output limit counted of it.
+    output limit has counted by then, starting from `size`.
 
     A parsed subtree put into the document as it is (dom.StaticTree) is written the same way
     every time at a given indentation: its text is kept on it and reused (with `reuse`, and
@@ -94,7 +99,6 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
     stack: list[tuple] = []
     children_iter: Any = iter((root,))
     inner, closing = indent, ""
-    size = 0
     empty_end, open_end = "/>" + newl, ">" + newl
     while True:
         for element in children_iter:
@@ -113,10 +117,15 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                 continue
             if reuse and type(element.static) is StaticTree:
                 known = element.static.texts.get(inner)
-                if known is None:
+                if known is None:   # written out here, under the same limit, and kept if short
                     part: list[str] = []
-                    counted = _write_element(element, part, inner, addindent, newl, None, False)
-                    known = element.static.texts[inner] = ("".join(part), counted)
+                    total = _write_element(element, part, inner, addindent, newl, limit, False, size)
+                    known = ("".join(part), total - size)
+                    if len(known[0]) <= REUSE_MAX:
+                        element.static.texts[inner] = known
+                    append(known[0])
+                    size = total
+                    continue
                 append(known[0])
                 size += known[1]
                 if limit is not None and size > limit:

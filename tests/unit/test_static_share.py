@@ -175,6 +175,28 @@ def test_the_output_limit_counts_a_kept_text_as_writing_it_would() -> None:
     assert [outcome(shared, n) for n in sizes] == [outcome(copied, n) for n in sizes]
 
 
+def test_a_static_subtree_written_the_first_time_is_under_the_output_limit_too() -> None:
+    """Before any text is kept: the limit stops the writing inside the subtree, at the same
+    size as writing the copy (a deep static nest must not build gigabytes of indentation)."""
+    _, copied = shared_document()
+
+    def outcome(document: Document, limit: int) -> str:
+        try:
+            return serialize(document, limit=limit)
+        except SerializeError as exc:
+            return str(exc)
+    sizes = range(len(serialize(copied)) + 2)
+    assert [outcome(shared_document()[0], n) for n in sizes] == [outcome(copied, n) for n in sizes]
+
+
+def test_a_long_static_text_is_written_each_time_not_kept(monkeypatch: pytest.MonkeyPatch) -> None:
+    from xacrokit import serializer
+    monkeypatch.setattr(serializer, "REUSE_MAX", 10)
+    shared, copied = shared_document()
+    assert serialize(shared) == serialize(copied) == serialize(shared)
+    assert shared.root.children[0].static.texts == {}
+
+
 def test_other_indentations_are_written_out() -> None:
     shared, copied = shared_document()
     assert serialize(shared, indent="\t", newl="\r\n") == serialize(copied, indent="\t", newl="\r\n")
