@@ -35,7 +35,9 @@ class Result:
     def text(self) -> str:
         if self._text is None:
             try:
-                self._text = serialize(self.document, limit=self.context.options.max_output_bytes)
+                options = self.context.options
+                self._text = serialize(self.document, limit=options.max_output_bytes,
+                                       reuse=options.trusted)
             except SerializeError as exc:
                 fail(str(exc))
         return self._text

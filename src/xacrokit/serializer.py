@@ -45,14 +45,18 @@ def escape(data: str) -> str:
 
 
 def serialize(document: Document, indent: str = "  ", newl: str = "\n",
-              limit: int | None = None) -> str:
+              limit: int | None = None, reuse: bool = True) -> str:
     """The whole document: `toprettyxml(indent='  ')` of the reference's result.
 
-    With `limit`, stops with SerializeError as soon as the text would be longer.
+    With `limit`, stops with SerializeError as soon as the text would be longer. With `reuse`,
+    the text of a static subtree is kept on it for the next time (see _write_element).
     """
     out: list[str] = [f'<?xml version="1.0" ?>{newl}']
     for node in document.children:
-        write_node(node, out, "", indent, newl, limit)
+        if node.kind == ELEMENT:   # type: ignore[attr-defined]
+            _write_element(node, out, "", indent, newl, limit, reuse)   # type: ignore[arg-type]
+        else:
+            write_node(node, out, "", indent, newl, limit)
     return "".join(out)
 
 
@@ -79,9 +83,10 @@ def write_node(node: object, out: list[str], indent: str, addindent: str, newl: 
         _write_doctype(node, out, newl)
 
 
-# The longest text of a static subtree kept on it for reuse: a longer one is written each time
-# (it is as long as the output limit lets it be, and kept texts live as long as parsed trees).
+# Kept texts live as long as the parsed trees, so what one static subtree keeps is bounded: the
+# longest text kept (a longer one is written each time) and the indentations it is kept for.
 REUSE_MAX = 64 * 1024
+REUSE_INDENTS = 4
 
 
 def _write_element(root: Element, out: list[str], indent: str, addindent: str, newl: str,
@@ -91,7 +96,8 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
 
     A parsed subtree put into the document as it is (dom.StaticTree) is written the same way
     every time at a given indentation: its text is kept on it and reused (with `reuse`, and
-    the usual indentation and newline)."""
+    the usual indentation and newline; an untrusted run keeps none, so hostile files cannot
+    make a long-lived process hold their output)."""
     append = out.append
     reuse = reuse and addindent == "  " and newl == "\n"
     # The open elements above the current one: (their children iterator, the indent of
@@ -121,8 +127,9 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                     part: list[str] = []
                     total = _write_element(element, part, inner, addindent, newl, limit, False, size)
                     known = ("".join(part), total - size)
-                    if len(known[0]) <= REUSE_MAX:
-                        element.static.texts[inner] = known
+                    texts = element.static.texts
+                    if len(known[0]) <= REUSE_MAX and len(texts) < REUSE_INDENTS:
+                        texts[inner] = known
                     append(known[0])
                     size = total
                     continue

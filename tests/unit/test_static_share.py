@@ -197,6 +197,32 @@ def test_a_long_static_text_is_written_each_time_not_kept(monkeypatch: pytest.Mo
     assert shared.root.children[0].static.texts == {}
 
 
+def test_a_static_subtree_keeps_its_text_for_a_few_indentations_only() -> None:
+    node = first_element('<a x="1"><b/></a>')
+    node.static = static_note(node)
+    root: Element = Element("robot", {}, [node])
+    for _ in range(8):   # the subtree ever deeper in the output
+        root = Element("wrap", {}, [root, node])
+    copy = serialize(Document([root], root))
+    assert len(node.static.texts) == 4 and serialize(Document([root], root)) == copy
+
+
+def test_an_untrusted_run_keeps_no_text_on_the_trees(tmp_path: Any, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Kept texts live as long as the parsed trees: hostile files must not make a long-lived
+    process hold their output."""
+    (tmp_path / "r.xacro").write_text(BODY)
+    monkeypatch.chdir(tmp_path)
+    from xacrokit import api
+    assert api.process_file("r.xacro", trusted=False) == api.process_file("r.xacro")
+    parsed = loader.parse_shared(SourceFile("r.xacro", BODY))
+    kept = [n for n in walk(parsed.root) if type(n.static) is StaticTree and n.static.texts]
+    assert kept   # the trusted run kept some
+    for node in kept:
+        node.static.texts.clear()
+    api.process_file("r.xacro", trusted=False)
+    assert not any(type(n.static) is StaticTree and n.static.texts for n in walk(parsed.root))
+
+
 def test_other_indentations_are_written_out() -> None:
     shared, copied = shared_document()
     assert serialize(shared, indent="\t", newl="\r\n") == serialize(copied, indent="\t", newl="\r\n")
