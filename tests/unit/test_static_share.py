@@ -162,31 +162,27 @@ def test_the_serializer_keeps_a_static_subtree_text_per_indentation() -> None:
     assert serialize(shared) == text
 
 
+def limited(document: Document, limit: int) -> str:
+    """The text under an output limit, or the error saying it is over."""
+    try:
+        return serialize(document, limit=limit)
+    except SerializeError as exc:
+        return str(exc)
+
+
 def test_the_output_limit_counts_a_kept_text_as_writing_it_would() -> None:
     shared, copied = shared_document()
     serialize(shared)   # the texts are kept now
-
-    def outcome(document: Document, limit: int) -> str:
-        try:
-            return serialize(document, limit=limit)
-        except SerializeError as exc:
-            return str(exc)
     sizes = range(len(serialize(copied)) + 2)
-    assert [outcome(shared, n) for n in sizes] == [outcome(copied, n) for n in sizes]
+    assert [limited(shared, n) for n in sizes] == [limited(copied, n) for n in sizes]
 
 
 def test_a_static_subtree_written_the_first_time_is_under_the_output_limit_too() -> None:
     """Before any text is kept: the limit stops the writing inside the subtree, at the same
     size as writing the copy (a deep static nest must not build gigabytes of indentation)."""
     _, copied = shared_document()
-
-    def outcome(document: Document, limit: int) -> str:
-        try:
-            return serialize(document, limit=limit)
-        except SerializeError as exc:
-            return str(exc)
     sizes = range(len(serialize(copied)) + 2)
-    assert [outcome(shared_document()[0], n) for n in sizes] == [outcome(copied, n) for n in sizes]
+    assert [limited(shared_document()[0], n) for n in sizes] == [limited(copied, n) for n in sizes]
 
 
 def test_a_long_static_text_is_written_each_time_not_kept(monkeypatch: pytest.MonkeyPatch) -> None:
