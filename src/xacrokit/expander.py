@@ -21,7 +21,7 @@ from .source import Frame, Pos
 from .symbols import Scope, boolean, literal
 from .interpolate import RECENT_PLANS, eval_text, evaluate_compiled
 from . import subtree
-from .subtree import static_attributes, static_note
+from .subtree import note_of
 
 XACRO = "xacro:"
 _SEQUENCES = (list, tuple)
@@ -99,8 +99,7 @@ class Expander:
         ctx.here = node.pos
         static = node.static
         if static is None:
-            static = node.static = static_note(node) if node.build is not False else \
-                static_attributes(node.attrs)
+            static = note_of(node)
         if static is not False:
             return dict(static) if static else {}
         attrs: dict[str, str] = {}
@@ -160,7 +159,7 @@ class Expander:
                 if share and build is not False:   # a parsed element, and the text is all we make
                     static = node.static
                     if static is None:
-                        static = node.static = static_note(node)
+                        static = note_of(node)
                     if type(static) is StaticTree and ctx.elements + static.elements <= ctx.options.max_elements:
                         # its expansion would be a copy of it: the tree itself goes in
                         ctx.elements += static.elements

@@ -171,11 +171,9 @@ class _Writer:
                 self.lines.append(f"{handler}(x, {self.constant(child)}, {element}, macros, symbols, "
                                   f"{index < last})")
             elif kind == ELEMENT:
-                note = child.static
-                if note is None and not self.copying:
-                    note = child.static = static_note(child)
-                if type(note) is StaticTree and not self.copying:
-                    self.shared_child(children, child, note)
+                # a copy's children are copied too (sharing them is the copy's other branch)
+                if not self.copying and type(note_of(child)) is StaticTree:
+                    self.shared_child(children, child, child.static)
                 else:
                     self.lines.append(f"{children}.append({self.element(child)})")
             elif kind == TEXT and "$" in child.data:
@@ -249,6 +247,16 @@ class _Writer:
         return f"Text({local}, {pos})"
 
 
+def note_of(node: Element) -> Any:
+    """Element.static, made at the first look: static_note for a parsed element, else only
+    whether its attributes are copied as they are. (The walk looks at node.static itself first:
+    a call less on its hot path.)"""
+    note = node.static
+    if note is None:
+        note = node.static = static_note(node) if node.build is not False else static_attributes(node.attrs)
+    return note
+
+
 def static_note(node: Element) -> Any:
     """The expander's note on a parsed element (Element.static): a StaticTree when its whole
     subtree expands to a copy of itself, else its attributes when they are copied as they are,
@@ -262,9 +270,7 @@ def static_note(node: Element) -> Any:
         if kind == ELEMENT:
             if child.tag.startswith(XACRO):
                 return attrs
-            note = child.static
-            if note is None:
-                note = child.static = static_note(child)
+            note = note_of(child)
             if type(note) is not StaticTree:
                 return attrs
             elements += note.elements
