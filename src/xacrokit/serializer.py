@@ -122,22 +122,18 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                     write_node(element, out, inner, addindent, newl)
                 continue
             if reuse and type(element.static) is StaticTree:
-                known = element.static.texts.get(inner)
+                texts = element.static.texts
+                known = texts.get(inner)
                 if known is None:   # written out here, under the same limit, and kept if short
                     part: list[str] = []
-                    total = _write_element(element, part, inner, addindent, newl, limit, False, size)
-                    known = ("".join(part), total - size)
-                    texts = element.static.texts
+                    counted = _write_element(element, part, inner, addindent, newl, limit, False, size) - size
+                    known = ("".join(part), counted)
                     if len(known[0]) <= REUSE_MAX and len(texts) < REUSE_INDENTS:
                         texts[inner] = known
-                    append(known[0])
-                    size = total
-                    continue
                 append(known[0])
                 size += known[1]
                 if limit is not None and size > limit:
-                    raise SerializeError(f"the output is larger than {limit} bytes "
-                                         "(--max-output-bytes)")
+                    _too_long(limit)
                 continue
             tag = element.tag
             attrs = element.attrs
@@ -172,10 +168,8 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                 append(start + open_end)
                 descend = True   # after the limit check
             size += len(start) + 2 * len(tag)
-            if limit is not None:
-                if size > limit:
-                    raise SerializeError(f"the output is larger than {limit} bytes "
-                                         "(--max-output-bytes)")
+            if limit is not None and size > limit:
+                _too_long(limit)
             if descend:
                 stack.append((children_iter, inner, closing))
                 closing = f"{inner}</{tag}>{newl}"
@@ -186,6 +180,10 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                 return size
             append(closing)
             children_iter, inner, closing = stack.pop()
+
+
+def _too_long(limit: int) -> None:
+    raise SerializeError(f"the output is larger than {limit} bytes (--max-output-bytes)")
 
 
 def _write_doctype(node: object, out: list[str], newl: str) -> None:
