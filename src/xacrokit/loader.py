@@ -30,10 +30,15 @@ def read_source(path: str, display: str | None = None, record: Any = None,
 
     `record` (a cache.Record) is told the bytes read, for the compile cache. `size`: see read_bytes.
     """
+    return decoded(read_recorded(path, record, size), display or path)
+
+
+def read_recorded(path: str, record: Any = None, size: int | None = None) -> bytes:
+    """read_bytes, telling `record` (a cache.Record, if given) the bytes read."""
     raw = read_bytes(path, size)
     if record is not None:
         record.read(path, raw)
-    return decoded(raw, display or path)
+    return raw
 
 
 def decoded(raw: bytes, name: str) -> SourceFile:
@@ -99,9 +104,7 @@ def parse_file(path: str, display: str | None = None, stack: Frame | None = None
                record: Any = None, size: int | None = None) -> Document:
     """parse_shared of a file (read_source's arguments); a file read again with the same
     bytes gets its tree back without being decoded and compared as text."""
-    raw = read_bytes(path, size)
-    if record is not None:
-        record.read(path, raw)
+    raw = read_recorded(path, record, size)
     name = display or path
     known = _parsed.get(name)
     if known is not None and known[0] == raw:
@@ -112,9 +115,10 @@ def parse_file(path: str, display: str | None = None, stack: Frame | None = None
 # Trees of parsed files, shared by the expansions of this process (a memo of a pure function,
 # like the compiled expressions): the expander never changes a source tree, so a file read
 # again with the same name and text has the same tree. Files are still read every time, so a
-# changed file is parsed anew. One entry per name: (bytes, text, tree). The budget is in characters of source (PR2's 53 files have
-# 160,000); a tree takes ~9 bytes per character, so the two generations hold at most ~36 MB,
-# and a file is kept only if a run of it needed that much anyway.
+# changed file is parsed anew. One entry per name: (bytes, text, tree). The budget is in
+# characters of source (PR2's 53 files have 160,000); a tree takes ~9 bytes per character, so
+# the two generations hold at most ~36 MB, and a file is kept only if a run of it needed that
+# much anyway.
 PARSED_BUDGET = 2 * 1024 * 1024
 _parsed = WeighedMemo(PARSED_BUDGET)
 

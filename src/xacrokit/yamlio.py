@@ -8,7 +8,6 @@ TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable, Iterator
 
-
 from .memo import WeighedMemo
 
 # tag -> factor to the base unit (radians, metres)
