@@ -19,7 +19,7 @@ from .expressions import ExpressionError, compile_expression
 from .sandbox import Limits, Policy, SandboxError
 from .interpolate import eval_text
 from .loader import parse_file, read_source
-from .namespace import Namespace, globals_and_callables
+from .namespace import PENDING, Namespace, make_run_names, run_globals, shared_callables
 from .packages import InvalidPackageName, PackageNotFound, PackageResolver
 from .source import Frame, Pos
 from .symbols import Scope, Unevaluated
@@ -120,12 +120,11 @@ class Context:
         # to copies of themselves go into it as they are (dom.StaticTree)
         self.share_static = False
         self.max_collection = options.max_collection
-        # a weak proxy: the globals' functions referring back to the context would make a
-        # reference cycle, so a finished run's tree would wait for the cyclic collector
-        self.globals, callables = globals_and_callables(proxy(self))
+        # the run's own global names (functions bound to it) are made when first used
+        self.globals = run_globals()
         limits = Limits(options.max_int_bits, options.max_string_length, options.max_collection,
                         options.max_work)
-        self.policy = Policy(limits, (Scope, Namespace, YamlDict, YamlList), callables)
+        self.policy = Policy(limits, (Scope, Namespace, YamlDict, YamlList), shared_callables())
         self._yaml_loader: type | None = None
         self.guard = None if options.trusted else FileGuard(options, input_path, resolver.explicit)
 
@@ -142,6 +141,14 @@ class Context:
             return self.policy.text(value)
         except SandboxError as exc:
             fail(str(exc))
+
+    def pending_global(self, key: str) -> Any:
+        """A global name of this run's own, made now if it is not yet (namespace.RUN_NAMES)."""
+        if self.globals[key] is PENDING:
+            # a weak proxy: the functions referring back to the context would make a reference
+            # cycle, so a finished run's tree would wait for the cyclic collector
+            self.policy.allow(make_run_names(self.globals, proxy(self)))
+        return self.globals[key]
 
     def new_scope(self, parent: Scope | dict | None = None, namespace: bool = False) -> Scope:
         return Scope(parent if parent is not None else self.globals, self, namespace)
@@ -351,7 +358,7 @@ class Context:
 
     def eval_builtins(self) -> dict[str, Any]:
         """The Python functions `$(eval)` offers: the same ones `${}` offers in `python.`."""
-        return dict(self.globals["python"])
+        return dict(self.pending_global("python"))
 
     # -- the comment-removal marker ------------------------------------------------------------
 

@@ -69,10 +69,30 @@ _DEPRECATED = {name: DEPRECATED_MESSAGE.format(name=name, ns=ns) for name, ns in
     ("dotify", "xacro"))}
 
 
+# The names whose values each run makes for itself: its own namespaces, and functions bound to
+# its context. A run's globals start with PENDING for them, and they are made together the
+# first time a document names one (most documents never do, and making them is a good part of
+# a small run's fixed cost): symbols.Scope asks its host then (Context.pending_global).
+RUN_NAMES = ("python", "math", "xacro", "sorted", "range", "load_yaml", "abs_filename", "dotify")
+
+
+class _Pending:
+    """The value of a run's own global name until it is made."""
+
+    __slots__ = ()
+
+    def __repr__(self) -> str:
+        return "<made when first used>"
+
+
+PENDING = _Pending()
+
+
 @memoised(1)
 def _shared(_: None) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any], frozenset[int]]:
-    """What every run's globals hold alike, made once per process: the builtins of python.*
-    and of the top level, math's checked names, and the identities of their callables."""
+    """What every run's globals hold alike, made once per process: the builtins of python.*,
+    math's checked names, the globals every run starts with, and the identities of the
+    callables among them."""
     python = {name: getattr(builtins, name) for name in PYTHON_BUILTINS}
     direct = {name: getattr(builtins, name) for name in DIRECT_BUILTINS}
     python["round"] = direct["round"] = checked_round
@@ -80,18 +100,43 @@ def _shared(_: None) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any], fr
     # python.sorted and xacro.dotify are added per run, but are these same objects
     ids = frozenset(id(v) for v in (*python.values(), *direct.values(), *math_names.values(),
                                     sorted, YamlDict) if callable(v))
-    return python, direct, math_names, ids
+    start = {**direct, **math_names, **dict.fromkeys(RUN_NAMES, PENDING)}
+    return python, math_names, start, ids
 
 
-def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
-    """A fresh dict of global symbols bound to one processing context, and the identities of
-    every callable it exposes (what exposed_callables finds, without walking it each run).
+def run_globals() -> dict[str, Any]:
+    """A fresh dict of global symbols for one run, its own names PENDING (see make_run_names)."""
+    return _shared(None)[2].copy()
+
+
+def shared_callables() -> frozenset[int]:
+    """The identities of the callables a run's globals hold before its own names are made."""
+    return _shared(None)[3]
+
+
+def make_run_names(symbols: dict[str, Any], host: Host) -> frozenset[int]:
+    """Put a run's own names (RUN_NAMES, bound to `host`) into its globals; the identities of
+    the callables made for them.
 
     The functions reach the context only through `host` (the context passes a weak proxy of
     itself, so that it and everything it holds are freed as soon as the run's result is).
     """
-    shared_python, shared_direct, shared_math, shared_ids = _shared(None)
-    symbols: dict[str, Any] = {}
+    own, made = _run_symbols(host)
+    symbols.update(own)
+    return frozenset(map(id, made))
+
+
+def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
+    """Every global symbol of a run, made at once, and the identities of every callable they
+    expose (what exposed_callables finds, without walking them)."""
+    symbols = run_globals()
+    return symbols, shared_callables() | make_run_names(symbols, host)
+
+
+def _run_symbols(host: Host) -> tuple[dict[str, Any], list[Callable[..., Any]]]:
+    """The RUN_NAMES of one run (its python.*, math.* and xacro.* namespaces, and the
+    deprecated direct names, which warn through `host`), and the functions made for it."""
+    shared_python, shared_math = _shared(None)[:2]
 
     def deprecated(func: Callable[..., Any], name: str, ns: str) -> Callable[..., Any]:
         message = _DEPRECATED[name]
@@ -111,14 +156,10 @@ def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
     python = Namespace(shared_python)
     python["range"] = ours(checked_range)
     python["sorted"] = sorted
-    symbols.update(shared_direct)
+    symbols: dict[str, Any] = {"python": python, "math": Namespace(shared_math)}
     symbols["sorted"] = deprecated(sorted, "sorted", "python")
     symbols["sorted"].xacro_key_caller = True   # it calls key= itself: the sandbox guards that
     symbols["range"] = deprecated(checked_range, "range", "python")
-    symbols["python"] = python
-
-    symbols["math"] = Namespace(shared_math)
-    symbols.update(shared_math)
 
     def message_function(severity: str, location_default: bool) -> Callable[..., str]:
         def emit(*args: Any, print_location: bool = location_default, **kwargs: Any) -> str:
@@ -152,9 +193,9 @@ def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
     symbols["xacro"] = xacro
     for name in ("load_yaml", "abs_filename", "dotify"):
         symbols[name] = deprecated(xacro[name], name, "xacro")
-    own = [python["range"], symbols["sorted"], symbols["range"], *xacro.values(),
-           symbols["load_yaml"], symbols["abs_filename"], symbols["dotify"]]
-    return symbols, shared_ids.union(map(id, own))   # all of them are callable
+    made = [python["range"], symbols["sorted"], symbols["range"], *xacro.values(),
+            symbols["load_yaml"], symbols["abs_filename"], symbols["dotify"]]
+    return symbols, made   # all of them are callable
 
 
 def ours(func: Callable[..., Any]) -> Callable[..., Any]:

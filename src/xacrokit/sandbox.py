@@ -126,6 +126,10 @@ class Policy:
         self.quick_text_types = frozenset((float, bool)) if quick else frozenset()
         self.quick_int = _SHORT_INT if quick else 0   # |int| below it: written at once
 
+    def allow(self, callables: frozenset[int]) -> None:
+        """The sandbox may call these too (a run's own functions, once they are made)."""
+        self.allowed_callables = self.allowed_callables | callables
+
     def evaluate(self, compiled: Compiled, scope: dict) -> Any:
         if not compiled.guarded:
             name = compiled.name

@@ -8,6 +8,7 @@ if TYPE_CHECKING:
 
 from .errors import XacroError, fail
 from .locate import attribute_position
+from .namespace import PENDING
 
 _MISSING = object()
 
@@ -122,7 +123,8 @@ class Scope(dict):
     def __getitem__(self, key: str) -> Any:
         owners = self.owners
         if owners is not None and key not in owners:
-            return self.root[key]
+            value = self.root[key]
+            return value if value is not PENDING else self.host.pending_global(key)
         fills = self.host.scope_fills if owners is not None else -2
         scope: Any = self
         get = dict.get
@@ -136,7 +138,8 @@ class Scope(dict):
                 return value
             scope = scope.up if scope.up_fills == fills else scope.parent
             if type(scope) is not Scope:
-                return scope[key]
+                value = scope[key]
+                return value if value is not PENDING else self.host.pending_global(key)
 
     def _store(self, key: str, value: Any) -> None:
         """Every new name enters a scope here, so the lookup shortcuts stay exact."""

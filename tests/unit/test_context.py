@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -11,6 +13,7 @@ from xacrokit.api import expand_string
 from xacrokit.context import UNTRUSTED_LIMITS, Context, FileGuard, Options
 from xacrokit.dom import Element
 from xacrokit.errors import XacroError
+from xacrokit.namespace import PENDING
 from xacrokit.packages import PackageResolver
 from xacrokit.source import Pos, SourceFile
 
@@ -322,3 +325,69 @@ def test_a_folder_given_as_include_is_refused_as_not_a_regular_file(tmp_path: Pa
            '<xacro:include filename="sub"/></robot>')
     with pytest.raises(XacroError, match="not a regular file"):
         expand_string(top, str(tmp_path / "top.xacro"))
+
+
+# -- the run's own global names, made when first used ---------------------------------------
+
+XACRO_NS = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
+
+
+def _own_names_made(result: Any) -> bool:
+    return PENDING not in result.context.globals.values()
+
+
+def test_a_run_that_names_none_of_its_own_globals_does_not_make_them() -> None:
+    result = expand_string(f'<robot {XACRO_NS}><a b="${{pi / 2}}" c="${{len([1, 2])}}"/></robot>')
+    assert result.document.root.children[0].attrs == {"b": str(math.pi / 2), "c": "2"}
+    assert not _own_names_made(result)
+    ids = {id(v) for v in result.context.globals.values() if callable(v)}
+    assert ids <= result.context.policy.allowed_callables
+
+
+@pytest.mark.parametrize("expression, text", [
+    ("xacro.arg('side')", "left"), ("python.len([1, 2])", "2"), ("math.floor(2.5)", "2"),
+    ("python.range(3)[-1]", "2"), ("xacro.tokenize('a b')[1]", "b"),
+])
+def test_naming_one_of_its_own_globals_makes_them_and_the_sandbox_may_call_them(
+        expression: str, text: str) -> None:
+    result = expand_string(f'<robot {XACRO_NS}><a b="${{{expression}}}"/></robot>',
+                           mappings={"side": "left"})
+    assert result.document.root.children[0].attrs == {"b": text}
+    assert _own_names_made(result)
+    xacro = result.context.globals["xacro"]
+    assert {id(xacro["arg"]), id(result.context.globals["range"])} <= result.context.policy.allowed_callables
+
+
+def test_a_deprecated_direct_name_is_made_and_warns() -> None:
+    warnings: list[str] = []
+    result = expand_string(f'<robot {XACRO_NS}><a b="${{list(range(2))}}"/></robot>',
+                           on_warning=lambda d: warnings.append(d.message))
+    assert result.document.root.children[0].attrs == {"b": "[0, 1]"}
+    assert warnings == ["Using range() directly is deprecated. Use python.range() instead."]
+
+
+def test_eval_substitution_makes_the_python_names() -> None:
+    """$(eval) sees python.*'s builtins (zip is not a direct global): they are made for it."""
+    result = expand_string(f'<robot {XACRO_NS}><a b="$(eval 3 if zip else 4)"/></robot>')
+    assert result.document.root.children[0].attrs == {"b": "3"}
+
+
+@pytest.mark.parametrize("name", ["python", "xacro", "range", "math"])
+def test_defining_or_removing_a_global_not_made_yet_warns_as_for_any_global(name: str) -> None:
+    """A property may shadow a run's own global before it is made: the same warnings, and the
+    property's value is what the document then reads."""
+    warnings: list[str] = []
+    result = expand_string(
+        f'<robot {XACRO_NS}><xacro:property name="{name}" value="7"/><a b="${{{name} + 1}}"/>'
+        f'<xacro:property name="{name}" remove="true"/></robot>',
+        on_warning=lambda d: warnings.append(d.message))
+    assert result.document.root.children[0].attrs == {"b": "8"}
+    assert warnings == [f"redefining global symbol: {name}", f"Cannot remove global symbol: {name}"]
+    assert not _own_names_made(result)
+
+
+@pytest.mark.parametrize("typo, name", [("xacr.arg('a')", "xacro"), ("pythn.len([])", "python")])
+def test_did_you_mean_offers_the_globals_not_made_yet(typo: str, name: str) -> None:
+    with pytest.raises(XacroError) as caught:
+        expand_string(f'<robot {XACRO_NS}><a b="${{{typo}}}"/></robot>')
+    assert f"(did you mean '{name}'?)" in str(caught.value)

@@ -10,8 +10,9 @@ import pytest
 
 from xacrokit.errors import XacroError
 from xacrokit.sandbox import SandboxError
-from xacrokit.namespace import (DIRECT_BUILTINS, PYTHON_BUILTINS, Namespace, globals_and_callables,
-                                exposed_callables, tokenize)
+from xacrokit.namespace import (DIRECT_BUILTINS, PENDING, PYTHON_BUILTINS, RUN_NAMES, Namespace,
+                                exposed_callables, globals_and_callables, make_run_names,
+                                run_globals, shared_callables, tokenize)
 from xacrokit.yamlio import YamlDict
 
 MATH_NAMES = {name for name in vars(math) if not name.startswith("_")}
@@ -296,3 +297,37 @@ def test_shared_globals_are_copied_into_each_run(host: FakeHost) -> None:
     first["extra"] = 1
     assert "extra" not in second["math"] and "extra" not in second
     assert first["math"]["factorial"] is second["math"]["factorial"]
+
+
+# -- a run's own names, made when first used --------------------------------------------------
+
+def test_a_runs_own_names_are_pending_until_made(host: FakeHost) -> None:
+    """A fresh run's globals hold every name, its own ones PENDING; the others are real."""
+    symbols = run_globals()
+    assert set(symbols) == set(globals_and_callables(host)[0])
+    assert {name for name, value in symbols.items() if value is PENDING} == set(RUN_NAMES)
+    assert symbols["sqrt"] is math.sqrt and symbols["len"] is len
+
+
+def test_making_a_runs_own_names_fills_every_pending_one(host: FakeHost) -> None:
+    """make_run_names replaces every PENDING value and names the callables it made: with the
+    shared ones, exactly the callables the globals then expose."""
+    symbols = run_globals()
+    made = make_run_names(symbols, host)
+    assert PENDING not in symbols.values()
+    assert shared_callables() | made == exposed_callables(symbols)
+    assert symbols["xacro"]["arg"]("side") == "left"
+
+
+def test_the_shared_callables_are_only_those_of_the_names_every_run_starts_with() -> None:
+    """Before its own names are made, a run may call only what its globals already expose."""
+    symbols = run_globals()
+    started = exposed_callables({k: v for k, v in symbols.items() if v is not PENDING})
+    assert started <= shared_callables()
+    assert id(symbols["sqrt"]) in shared_callables()
+
+
+def test_each_runs_globals_are_a_fresh_dict() -> None:
+    first, second = run_globals(), run_globals()
+    first["extra"] = 1
+    assert first is not second and "extra" not in second
