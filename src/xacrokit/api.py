@@ -56,12 +56,14 @@ def expand_file(path: Any, mappings: Mapping[str, Any] | None = None, *,
                 packages: Mapping[str, Any] | None = None, root_dir: Any = None,
                 on_warning: Callable[[Diagnostic], None] | None = None,
                 options: Options | None = None, observer: Any = None, text_only: bool = False,
-                **settings: Any) -> Result:
+                prewrite: bool = False, **settings: Any) -> Result:
     """Expand a xacro file; raises XacroError (with file, line, column and stack) on bad input.
 
     With `text_only`, the caller reads the result's text (and deps, args, diagnostics) but
     never changes its document: parts of the source that expand to copies of themselves are
-    then put into the document as they are (shared with later runs), not copied.
+    then put into the document as they are (shared with later runs), not copied. With
+    `prewrite` too, the caller reads nothing of the document: compiled subtrees may then hold
+    their text already written (dom.Written) instead of elements.
     """
     name = os.fspath(path)
     options = _options(options, root_dir, settings)
@@ -72,34 +74,36 @@ def expand_file(path: Any, mappings: Mapping[str, Any] | None = None, *,
         fail(f"{exc.strerror or 'cannot read file'}: {name}",
              hint="check the path; relative paths are taken from the current directory"
              + (" (--root-dir)" if options.root_dir else ""))
-    return _expand(source, name, mappings, packages, options, on_warning, opened, observer, text_only)
+    return _expand(source, name, mappings, packages, options, on_warning, opened, observer, text_only,
+                   prewrite)
 
 
 def expand_string(text: str, filename: Any = None, mappings: Mapping[str, Any] | None = None, *,
                   packages: Mapping[str, Any] | None = None, root_dir: Any = None,
                   on_warning: Callable[[Diagnostic], None] | None = None,
                   options: Options | None = None, observer: Any = None, text_only: bool = False,
-                  **settings: Any) -> Result:
+                  prewrite: bool = False, **settings: Any) -> Result:
     """Expand xacro text; `filename` (if given) names it in messages and anchors relative paths.
-    `text_only`: as for expand_file."""
+    `text_only`, `prewrite`: as for expand_file."""
     name = os.fspath(filename) if filename is not None else None
     options = _options(options, root_dir, settings)
     if "\r" in text:
         text = text.replace("\r\n", "\n").replace("\r", "\n")
     source = SourceFile(name or "<string>", text)
     opened = os.path.join(options.root_dir or os.curdir, name) if name else None
-    return _expand(source, name, mappings, packages, options, on_warning, opened, observer, text_only)
+    return _expand(source, name, mappings, packages, options, on_warning, opened, observer, text_only,
+                   prewrite)
 
 
 def process_file(path: Any, mappings: Mapping[str, Any] | None = None, **kwargs: Any) -> str:
     """The expanded XML text of a file, exactly as `xacro FILE` prints it."""
-    return expand_file(path, mappings, text_only=True, **kwargs).text
+    return expand_file(path, mappings, text_only=True, prewrite=True, **kwargs).text
 
 
 def process_string(text: str, filename: Any = None, mappings: Mapping[str, Any] | None = None,
                    **kwargs: Any) -> str:
     """The expanded XML text of a string (the banner names `filename`, or '<string>')."""
-    return expand_string(text, filename, mappings, text_only=True, **kwargs).text
+    return expand_string(text, filename, mappings, text_only=True, prewrite=True, **kwargs).text
 
 
 def _options(options: Options | None, root_dir: Any, settings: dict[str, Any]) -> Options:
@@ -121,7 +125,7 @@ def _options(options: Options | None, root_dir: Any, settings: dict[str, Any]) -
 def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | None,
             packages: Mapping[str, Any] | None, options: Options,
             on_warning: Callable[[Diagnostic], None] | None, opened: str | None,
-            observer: Any = None, text_only: bool = False) -> Result:
+            observer: Any = None, text_only: bool = False, prewrite: bool = False) -> Result:
     explicit = {k: os.fspath(v) for k, v in (packages or {}).items()}
     # An expansion is tried in the caller's thread first (deepstack.run_here_begin): it is
     # faster there. Its messages are held back, and if it fails in any way (a RecursionError
@@ -133,7 +137,7 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
         recorded = options.record.state() if options.record is not None else None
         try:
             result: Result | None = _attempt(source, name, mappings, explicit, options, held.append,
-                                             opened, None, text_only, here=True)
+                                             opened, None, text_only, prewrite, here=True)
         except Exception:   # noqa: BLE001 - the run on a big stack says what it is
             result = None
         finally:
@@ -151,12 +155,12 @@ def _expand(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | 
             on_warning(diagnostic)
 
     return _attempt(source, name, mappings, explicit, options, report, opened, observer, text_only,
-                    here=False)
+                    prewrite, here=False)
 
 
 def _attempt(source: SourceFile, name: str | None, mappings: Mapping[str, Any] | None,
              explicit: dict[str, str], options: Options, report: Callable[[Diagnostic], None],
-             opened: str | None, observer: Any, text_only: bool, here: bool) -> Result:
+             opened: str | None, observer: Any, text_only: bool, prewrite: bool, here: bool) -> Result:
     """One expansion: in this thread (`here`), or on a big stack (deepstack.run_deep)."""
     diagnostics: list[Diagnostic] = []
 
@@ -172,6 +176,7 @@ def _attempt(source: SourceFile, name: str | None, mappings: Mapping[str, Any] |
         ctx.observe(observer)
     else:
         ctx.share_static = text_only
+        ctx.prewrite = text_only and prewrite
     ctx.filestack.append(name)
 
     def parse_and_expand() -> Document:

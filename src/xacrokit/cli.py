@@ -164,7 +164,8 @@ def run_expand(argv: Sequence[str], prog: str, stdout: TextIO, stderr: TextIO,
             record = cached.record if cached is not None else None
             result = expand_file(options.input, mappings, packages=dict(options.package),
                                  root_dir=options.root_dir, on_warning=reporter, verbosity=verbosity,
-                                 record=record, text_only=True, **limit_settings(options))
+                                 record=record, text_only=True, prewrite=True,
+                                 **limit_settings(options))
         text = " ".join(result.deps) if options.just_deps else result.text
     except InternalError as err:
         report_internal_error(stderr, err, verbosity)

@@ -119,6 +119,8 @@ class Context:
         # Only the text is wanted, nothing changes the document: parsed subtrees that expand
         # to copies of themselves go into it as they are (dom.StaticTree)
         self.share_static = False
+        # ... and compiled subtrees may give their text as the serializer writes it (dom.Written)
+        self.prewrite = False
         self.max_collection = options.max_collection
         # the run's own global names (functions bound to it) are made when first used
         self.globals = run_globals()

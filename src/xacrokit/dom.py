@@ -15,6 +15,7 @@ PI = 7
 COMMENT = 8
 DOCTYPE = 10
 MARKER = 99
+WRITTEN = 98
 
 
 class Element:
@@ -110,6 +111,21 @@ class Marker(Text):
 
     def __init__(self) -> None:
         super().__init__("\n\n")
+
+
+class Written:
+    """A compiled subtree's output, already in the serializer's words (subtree.py, runs whose
+    text alone is wanted): `write(indent, *values)` is its text at an indentation, `counted`
+    plus `lines` times the indentation's length what the output limit counts for it."""
+
+    __slots__ = ("write", "values", "counted", "lines")
+    kind = WRITTEN
+
+    def __init__(self, write: Any, values: tuple, counted: int, lines: int) -> None:
+        self.write = write
+        self.values = values
+        self.counted = counted
+        self.lines = lines
 
 
 class CData:

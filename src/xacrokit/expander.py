@@ -170,11 +170,13 @@ class Expander:
                     if build < hot:
                         node.build = build + 1
                     else:   # hot: compiled, if it can be (else None: walked from now on)
-                        build = node.build = subtree.compile_subtree(node, handlers, Expander.call_macro) or None
+                        build = node.build = subtree.compile_subtree(node, handlers, Expander.call_macro,
+                                                                     ctx.prewrite) or None
                 # a compiled subtree (subtree.py); if it counts its elements at once and
                 # they would cross the limit, the walk reports it at the right element
                 if type(build) is tuple and ctx.elements + build[1] <= ctx.options.max_elements:
-                    out.append(build[0](self, macros, symbols, ctx))
+                    # its build, or (Context.prewrite) its written variant
+                    out.append(build[2 if ctx.prewrite else 0](self, macros, symbols, ctx))
                 else:
                     out.append(self.eval_element(node, macros, symbols))
             elif kind == TEXT:
@@ -534,7 +536,12 @@ class Expander:
         blocks: list[Element] = []
         if node.children:
             call = Element(node.tag, {}, [], node.pos, ctx.frame)
-            self.expand_children(node.children, call, macros, symbols)
+            # blocks are expanded again where they are inserted: they must stay elements
+            prewrite, ctx.prewrite = ctx.prewrite, False
+            try:
+                self.expand_children(node.children, call, macros, symbols)
+            finally:
+                ctx.prewrite = prewrite
             blocks = [c for c in call.children if c.kind == ELEMENT]
         used = 0
         for param in list(params):

@@ -11,7 +11,7 @@ TYPE_CHECKING = False
 if TYPE_CHECKING:
     from typing import Any
 
-from .dom import CDATA, COMMENT, DOCTYPE, ELEMENT, MARKER, PI, TEXT, Comment, Document, Element, StaticTree
+from .dom import CDATA, COMMENT, DOCTYPE, ELEMENT, MARKER, PI, TEXT, WRITTEN, Comment, Document, Element, StaticTree
 
 BANNER_RULE = "=" * 83
 
@@ -99,7 +99,8 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
     the usual indentation and newline; an untrusted run keeps none, so hostile files cannot
     make a long-lived process hold their output)."""
     append = out.append
-    reuse = reuse and addindent == "  " and newl == "\n"
+    standard = addindent == "  " and newl == "\n"   # what kept and written texts are written with
+    reuse = reuse and standard
     # The open elements above the current one: (their children iterator, the indent of
     # those children, their closing tag). The current one's are in locals.
     stack: list[tuple] = []
@@ -118,6 +119,15 @@ def _write_element(root: Element, out: list[str], indent: str, addindent: str, n
                         text = escape(f"{inner}{data}{newl}")
                         size += len(text)
                         append(text)
+                        if limit is not None and size > limit:   # as after every part counted
+                            _too_long(limit)
+                elif kind == WRITTEN:   # a compiled subtree's text, written ahead (dom.Written)
+                    if not standard:
+                        raise SerializeError("text written ahead needs indent '  ' and newline '\\n'")
+                    append(element.write(inner, *element.values))
+                    size += element.counted + element.lines * len(inner)
+                    if limit is not None and size > limit:
+                        _too_long(limit)
                 else:
                     write_node(element, out, inner, addindent, newl)
                 continue

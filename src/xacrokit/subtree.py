@@ -8,6 +8,11 @@ the same evaluations, counts, limit checks, positions and errors, and the same h
 for its xacro tags (which are not compiled: a handler does what it does), without the walk's
 dispatch. A subtree with a comment that turns comment evaluation on is left to the walk.
 
+A run whose text alone is wanted (the command, process_file) calls a second variant of a
+subtree without xacro tags: the same steps, but it returns the subtree's text as the
+serializer would write it (dom.Written: a function of the indentation and the escaped values),
+so neither its elements nor their writing out are made one by one.
+
 Also here: the note saying that a parsed subtree expands to a copy of itself (static_note,
 dom.StaticTree), which a text-only run puts into its document as it is, walked or compiled.
 
@@ -21,10 +26,11 @@ TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable
 
-from .dom import CDATA, COMMENT, ELEMENT, MARKER, PI, TEXT, Element, StaticTree, Text
+from .dom import CDATA, COMMENT, ELEMENT, MARKER, PI, TEXT, Element, StaticTree, Text, Written
 from .errors import XacroError
 from .interpolate import _reraise, eval_text, evaluate_compiled, plan_of
 from .memo import memoised
+from .serializer import escape
 
 XACRO = "xacro:"
 HOT = 16           # expansions of a subtree before it is compiled (compiling costs ~20 walks)
@@ -33,25 +39,63 @@ MIN_ELEMENTS = 2   # a lone element gains nothing from a function of its own
 
 
 def compile_subtree(node: Element, handlers: dict[str, Callable[..., None]],
-                    call_macro: Callable[..., None]) -> tuple[Callable[..., Element], int] | bool:
-    """(build, elements to count first) for a subtree worth compiling, else False.
+                    call_macro: Callable[..., None],
+                    written: bool = False) -> tuple[Callable[..., Any], int, Callable[..., Any]] | bool:
+    """(build, elements to count first, written) for a subtree worth compiling, else False.
 
     `build(expander, macros, symbols, ctx)` returns the expanded element, as
     Expander.eval_element does; a xacro tag inside goes to `handlers.get(tag, call_macro)`.
     Without xacro tags, `build` counts its elements at once and the caller checks the element
     limit first; with them, each element is counted and checked where the walk does it (a
     handler in between makes elements too), and the number returned is 0.
+
+    `written` is what a run whose text alone is wanted calls instead (Context.prewrite): the
+    same steps, but it returns the subtree's text as the serializer would write it
+    (dom.Written), not elements. It is `build` itself for a subtree whose text depends on more
+    than its values (xacro tags, comments, a text with `$` beside other nodes: see _writable).
+    Only the variant a run calls (`written`) is compiled now; the other is at its first call.
     """
     size = _size(node)
     if size is None or size[0] < MIN_ELEMENTS:
         return False
     elements, tags = size
+    if tags or not _writable(node):
+        build = _generated(node, handlers, call_macro, tags, elements, written=False)
+        return build, 0 if tags else elements, build
+    now = _generated(node, handlers, call_macro, tags, elements, written)
+    later = _later(node, handlers, call_macro, elements, not written)
+    return (later, elements, now) if written else (now, elements, later)
+
+
+def _later(node: Element, handlers: dict[str, Callable[..., None]], call_macro: Callable[..., None],
+           elements: int, written: bool) -> Callable[..., Any]:
+    """A stand-in for a variant of a compiled subtree: compiles it at its first call, and puts
+    it in the subtree's note (Element.build) for the calls after."""
+    def compile_then_build(x: Any, macros: Any, symbols: Any, ctx: Any) -> Any:
+        made = _generated(node, handlers, call_macro, 0, elements, written)
+        build, count, other = node.build
+        node.build = (build, count, made) if written else (made, count, other)
+        return made(x, macros, symbols, ctx)
+    return compile_then_build
+
+
+def _generated(node: Element, handlers: dict[str, Callable[..., None]],
+               call_macro: Callable[..., None], tags: int, elements: int,
+               written: bool) -> Callable[..., Any]:
+    """The build function of a subtree (see compile_subtree), or its written variant."""
     writer = _Writer(handlers, call_macro, count_each=tags > 0)
-    root = writer.element(node)
+    if written:
+        template = _Template()
+        writer.written(node, 0, template)
+        result = template.result(writer)
+        helpers = template.function(writer)
+    else:
+        result, helpers = writer.element(node), []
     writer.finish()
     source = "\n".join([
         "def _make(K):",
         f"    ({', '.join(f'k{i}' for i in range(len(writer.constants)))},) = K",
+        *("    " + line for line in helpers),
         "    def build(x, macros, symbols, ctx):",
         "        frame = ctx.frame",
         "        policy = ctx.policy",
@@ -61,10 +105,10 @@ def compile_subtree(node: Element, handlers: dict[str, Callable[..., None]],
         *(["        max_elements = ctx.options.max_elements"] if tags
           else [f"        ctx.elements += {elements}"]),
         *("        " + line for line in writer.lines),
-        f"        return {root}",
+        f"        return {result}",
         "    return build",
     ])
-    return _factory(source)(tuple(writer.constants)), 0 if tags else elements
+    return _factory(source)(tuple(writer.constants))
 
 
 @memoised(1024)
@@ -72,7 +116,8 @@ def _factory(source: str) -> Callable[[tuple], Callable[..., Element]]:
     """The compiled `_make` of a generated source. The source depends only on the subtree's
     shape (its constants are passed in), so subtrees of one shape share one compilation:
     compiling is ~6 µs per line, the cost of a few dozen walks of the subtree."""
-    namespace: dict[str, Any] = {"Element": Element, "Text": Text, "XacroError": XacroError,
+    namespace: dict[str, Any] = {"Element": Element, "Text": Text, "Written": Written,
+                                 "XacroError": XacroError, "escape": escape,
                                  "eval_text": eval_text, "evaluate_compiled": evaluate_compiled,
                                  "reraise": _reraise, "Exception": Exception, "str": str,
                                  "type": type, "len": len, "int": int, "__builtins__": {}}
@@ -103,6 +148,79 @@ def _size(root: Element) -> tuple[int, int] | None:
         elif kind not in (TEXT, CDATA, PI):
             return None   # a marker (an expanded block), or anything unexpected
     return elements, tags
+
+
+def _writable(root: Element) -> bool:
+    """Whether a subtree without xacro tags can be written ahead (compile_subtree's `written`):
+    elements and texts only, and a text with `$` only as its element's one child (elsewhere,
+    whether it is written at all depends on its value)."""
+    pending = [root]
+    while pending:
+        children = pending.pop().children
+        for child in children:
+            kind = child.kind
+            if kind == ELEMENT:
+                pending.append(child)
+            elif kind != TEXT or ("$" in child.data and len(children) > 1):
+                return False
+    return True
+
+
+class _Template:
+    """A subtree's text as serializer._write_element writes it (indent "  ", newline "\\n"),
+    gathered by _Writer.written: literal pieces, the subtree's indentation, and the escaped
+    values its build evaluates; and what the serializer's output limit counts for it (a
+    constant, plus the indentation's length per line, plus the values' lengths)."""
+
+    def __init__(self) -> None:
+        self.pieces: list[tuple[str, str]] = []   # ("text", literal), ("indent", ""), ("value", local)
+        self.counted = 0
+        self.lines = 0
+        self.values: list[str] = []
+
+    def text(self, literal: str) -> None:
+        """Literal text the output limit does not count (or counts in `counted` itself)."""
+        self.pieces.append(("text", literal))
+
+    def fixed(self, literal: str) -> None:
+        """Literal text the output limit counts as it is (a value, a text)."""
+        self.text(literal)
+        self.counted += len(literal)
+
+    def indent(self, depth: int) -> None:
+        """The indentation of a line `depth` levels into the subtree."""
+        self.pieces.append(("indent", ""))
+        self.text("  " * depth)
+
+    def line(self, depth: int) -> None:
+        """The start of a line the output limit counts (an element's, a text's)."""
+        self.indent(depth)
+        self.counted += 2 * depth
+        self.lines += 1
+
+    def value(self, local: str) -> None:
+        self.values.append(local)
+        self.pieces.append(("value", local))
+
+    def function(self, writer: _Writer) -> list[str]:
+        """The lines of `write(i, *values)`, the text at indentation `i` (literals are constants)."""
+        parts: list[str] = []
+        literal = ""
+        for kind, piece in self.pieces:
+            if kind == "text":
+                literal += piece
+                continue
+            if literal:
+                parts.append("{" + writer.constant(literal) + "}")
+                literal = ""
+            parts.append("{i}" if kind == "indent" else "{" + piece + "}")
+        if literal:
+            parts.append("{" + writer.constant(literal) + "}")
+        return [f"def write({', '.join(['i', *self.values])}):", f"    return f'{''.join(parts)}'"]
+
+    def result(self, writer: _Writer) -> str:
+        counted = " + ".join([str(self.counted), *(f"len({v})" for v in self.values)])
+        return f"Written(write, ({''.join(v + ', ' for v in self.values)}), {counted}, {self.lines})"
 
 
 class _Writer:
@@ -141,23 +259,7 @@ class _Writer:
             self.pending_here = None
 
     def element(self, node: Element) -> str:
-        pos, node_name = self.constant(node.pos), self.constant(node)
-        if self.count_each:   # Expander.eval_attributes' count and check, in its place
-            self.lines += ["ctx.elements += 1", "if ctx.elements > max_elements:",
-                           f"    x.too_many_elements({node_name})"]
-        if any("$" in value and not name.startswith(XACRO) for name, value in node.attrs.items()):
-            self.here(pos)
-        else:
-            self.pending_here = pos
-        values: dict[str, str] = {}
-        for name, value in node.attrs.items():
-            if name.startswith(XACRO):
-                continue
-            if "$" in value:
-                values[name] = self.evaluated_attribute(node_name, name, value, pos)
-            else:
-                values[name] = self.constant(value)
-        values.pop("xmlns:xacro", None)
+        node_name, pos, values = self.attribute_codes(node)
         attrs = "{" + ", ".join(f"{self.constant(name)}: {code}" for name, code in values.items()) + "}"
         element, children = self.name("e"), self.name("c")
         self.lines.append(f"{children} = []")
@@ -177,10 +279,80 @@ class _Writer:
                 else:
                     self.lines.append(f"{children}.append({self.element(child)})")
             elif kind == TEXT and "$" in child.data:
-                self.lines.append(f"{children}.append({self.evaluated_text(child)})")
+                local, at = self.evaluated_text(child)
+                self.lines.append(f"{children}.append(Text({local}, {at}))")
             else:
                 self.lines.append(f"{children}.append({self.constant(child)})")
         return element
+
+    def written(self, node: Element, depth: int, template: _Template) -> None:
+        """element() for a run whose text alone is wanted (compile_subtree's `written`): the
+        same evaluations in the same order, and the element's text as the serializer writes
+        it (attributes sorted by name; no children: one line; one text child: on the same line;
+        else each element and each text that is not blank on its own line)."""
+        _, _, codes = self.attribute_codes(node)
+        tag = node.tag
+        template.line(depth)
+        template.text("<" + tag)
+        template.counted += 1 + 3 * len(tag)   # the serializer counts a tag three times
+        for name in sorted(codes):
+            raw = node.attrs[name]
+            template.text(f' {name}="')
+            template.counted += len(name) + 4
+            if "$" in raw:
+                template.value(self.escaped(codes[name]))
+            else:
+                template.fixed(escape(raw))
+            template.text('"')
+        children = node.children
+        if not children:
+            template.text("/>\n")
+        elif len(children) == 1 and children[0].kind == TEXT:
+            template.text(">")
+            if "$" in children[0].data:
+                template.value(self.escaped(self.evaluated_text(children[0])[0]))
+            else:
+                template.fixed(escape(children[0].data))
+            template.text(f"</{tag}>\n")
+        else:
+            template.text(">\n")
+            for child in children:
+                if child.kind == ELEMENT:
+                    self.written(child, depth + 1, template)
+                elif child.data and not child.data.isspace():   # a text without `$`: _writable
+                    template.line(depth + 1)
+                    template.fixed(escape(child.data) + "\n")
+            template.indent(depth)   # the closing tag: not counted (the opening counted it)
+            template.text(f"</{tag}>\n")
+
+    def escaped(self, local: str) -> str:
+        """A local holding an evaluated text, escaped as the serializer escapes it."""
+        name = self.name("w")
+        self.lines.append(f"{name} = escape({local})")
+        return name
+
+    def attribute_codes(self, node: Element) -> tuple[str, str, dict[str, str]]:
+        """Expander.eval_attributes for one element: its count and check, ctx.here, and the
+        code of each attribute it keeps (a constant, or the local holding its evaluated value);
+        also the constants naming the element and its position."""
+        pos, node_name = self.constant(node.pos), self.constant(node)
+        if self.count_each:   # Expander.eval_attributes' count and check, in its place
+            self.lines += ["ctx.elements += 1", "if ctx.elements > max_elements:",
+                           f"    x.too_many_elements({node_name})"]
+        if any("$" in value and not name.startswith(XACRO) for name, value in node.attrs.items()):
+            self.here(pos)
+        else:
+            self.pending_here = pos
+        values: dict[str, str] = {}
+        for name, value in node.attrs.items():
+            if name.startswith(XACRO):
+                continue
+            if "$" in value:
+                values[name] = self.evaluated_attribute(node_name, name, value, pos)
+            else:
+                values[name] = self.constant(value)
+        values.pop("xmlns:xacro", None)
+        return node_name, pos, values
 
     def shared_child(self, children: str, child: Element, note: StaticTree) -> None:
         """A child whose subtree expands to a copy of itself: in a text-only run, the parsed
@@ -233,8 +405,9 @@ class _Writer:
         ]
         return local
 
-    def evaluated_text(self, node: Text) -> str:
-        """expand_children for a text holding `$`: a new text node, counted, errors located."""
+    def evaluated_text(self, node: Text) -> tuple[str, str]:
+        """expand_children for a text holding `$`: evaluated, counted, errors located; the
+        local holding it and its position's constant (for the new text node)."""
         local, pos = self.name("t"), self.constant(node.pos)
         self.here(pos)
         self.lines += [
@@ -244,7 +417,7 @@ class _Writer:
             f"    raise x._locate_text(err, {self.constant(node)})",
             f"ctx.count_output(len({local}), {pos})",
         ]
-        return f"Text({local}, {pos})"
+        return local, pos
 
 
 def note_of(node: Element) -> Any:

@@ -259,6 +259,14 @@ def test_the_text_of_a_one_line_element_counts_at_that_element() -> None:
         serialize(doc(root), limit=500)
 
 
+def test_a_text_among_elements_counts_where_it_is_written() -> None:
+    """A text beside elements is checked as soon as it is counted, even with no element after
+    it (a long last text must not slip past the limit)."""
+    root = Element("r", {}, [Element("a"), Text("x" * 1000)])
+    with pytest.raises(SerializeError):
+        serialize(doc(root), limit=500)
+
+
 def test_refusal_is_monotonic_in_the_limit() -> None:
     """Whatever limit is first refused, every smaller one is refused too."""
     root = sample_tree()

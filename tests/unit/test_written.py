@@ -1,0 +1,206 @@
+"""Compiled subtrees written ahead (subtree.compile_subtree's `written`, dom.Written): in runs
+whose text alone is wanted, a compiled subtree without xacro tags gives its text as the
+serializer would write it; every way must print, count and refuse exactly the same."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from xacrokit import loader, subtree
+from xacrokit.api import expand_string, process_string
+from xacrokit.dom import ELEMENT, WRITTEN, Document, Element, Written
+from xacrokit.errors import XacroError
+from xacrokit.expander import HANDLERS, Expander
+from xacrokit.memo import WeighedMemo
+from xacrokit.serializer import SerializeError, serialize
+from xacrokit.source import SourceFile
+
+NS = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
+
+
+@pytest.fixture(autouse=True)
+def fresh_trees(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Trees parsed by one test are not shared with the next (their compiled forms would be)."""
+    monkeypatch.setattr(loader, "_parsed", WeighedMemo(loader.PARSED_BUDGET))
+
+
+def document(body: str) -> str:
+    """`body` as a macro's body, called twice (so its subtrees are expanded more than once)."""
+    return (f'<robot {NS}><xacro:property name="p" value="0.5"/><xacro:property name="s" value="a&amp;b"/>'
+            f'<xacro:macro name="m" params="i">{body}</xacro:macro><xacro:m i="1"/><xacro:m i="2"/></robot>')
+
+
+def run(text: str, hot: int, written: bool, **settings: Any) -> tuple[str | None, str | None]:
+    """(text, error) of a run compiling subtrees after `hot` uses, written ahead or not."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(subtree, "HOT", hot)
+        patch.setattr(loader, "_parsed", WeighedMemo(loader.PARSED_BUDGET))
+        try:
+            if written:
+                return process_string(text, "t.xacro", **settings), None
+            return expand_string(text, "t.xacro", **settings).text, None
+        except XacroError as err:
+            return None, err.render()
+
+
+def same_written_or_walked(text: str, **settings: Any) -> tuple[str | None, str | None]:
+    walked = run(text, 10**9, written=False, **settings)
+    assert run(text, 0, written=True, **settings) == walked
+    return walked
+
+
+BODIES = [
+    '<link name="l_${i}"><inertial><mass value="${i * p}"/></inertial></link>',
+    # attributes sorted by name, static and evaluated ones mixed, with characters to escape
+    '<a z="1" b="${s}" m="&lt;&gt;&quot;" a="${s + \'&lt;\'}"><b q="${i}" c="x"/></a>',
+    # a lone text child, static or evaluated (escaped); a blank one; an empty element
+    '<a x="${i}"><n>${s}</n><t>a &amp; b</t><w> </w><e></e><v>${\'\'}</v></a>',
+    # texts beside elements: written on their own lines unless blank
+    '<a x="${i}">\n  text &amp; more\n  <b y="${p}"/>\n  \n  <c/>tail</a>',
+    # deeper nesting, with a static child subtree inside an evaluated one
+    '<a x="${i}"><b><c><d y="${i + 1}"/></c><s k="v"><t/></s></b></a>',
+    # values that are not text: numbers, a list, unicode
+    '<a f="${p * 3}" n="${[1, 2]}" u="ü${i}"><b g="${10**20}"/></a>',
+]
+
+
+@pytest.mark.parametrize("body", BODIES)
+def test_a_written_subtree_prints_what_the_walk_prints(body: str) -> None:
+    text, error = same_written_or_walked(document(body))
+    assert error is None and text
+
+
+@pytest.mark.parametrize("body", BODIES)
+def test_the_output_limit_refuses_at_the_same_size_either_way(body: str) -> None:
+    full, _ = run(document(body), 10**9, written=False)
+    assert full is not None
+    for limit in range(len(full) - 40, len(full) + 2):
+        same_written_or_walked(document(body), max_output_bytes=limit)
+
+
+def test_the_output_limit_counts_a_written_subtree_as_writing_its_elements_would() -> None:
+    """Serializing one expansion's document under every limit: written ahead, or as elements."""
+    text = document(BODIES[3])
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(subtree, "HOT", 0)
+        written = expand_string(text, "t.xacro", text_only=True, prewrite=True).document
+        elements = expand_string(text, "t.xacro", text_only=True).document
+    assert any(node.kind == WRITTEN for node in nodes(written))
+    assert not any(node.kind == WRITTEN for node in nodes(elements))
+    sizes = range(len(serialize(elements)) + 2)
+    assert [limited(written, n) for n in sizes] == [limited(elements, n) for n in sizes]
+
+
+@pytest.mark.parametrize("limit", range(1, 16))
+def test_the_element_limit_is_reported_at_the_same_element_either_way(limit: int) -> None:
+    same_written_or_walked(document(BODIES[4]), max_elements=limit)
+
+
+@pytest.mark.parametrize("body", [
+    '<a x="${i}"><b y="${undefined_name}"/></a>',
+    '<a x="${i}"><b>${1/0}</b></a>',
+    '<a x="${i}"><b y="${\'x\' * 100}"/></a>',
+])
+def test_errors_are_the_same_either_way(body: str) -> None:
+    _, error = same_written_or_walked(document(body), max_string_length=50)
+    assert error is not None
+
+
+def test_a_block_stays_elements_where_it_is_inserted() -> None:
+    """A block argument is expanded again where the macro inserts it: written text there
+    would lose it, so blocks are expanded as elements."""
+    text = (f'<robot {NS}><xacro:macro name="m" params="*b **c"><w><xacro:insert_block name="b"/>'
+            f'<xacro:insert_block name="c"/></w></xacro:macro>'
+            + '<xacro:m><g x="${1}"><h y="${2}"/></g><k><g x="${3}"><h y="${4}"/></g></k></xacro:m>' * 2
+            + '</robot>')
+    walked, error = same_written_or_walked(text)
+    assert error is None and walked is not None and walked.count('<h y="2"/>') == 2
+
+
+def test_only_runs_that_want_the_text_alone_write_ahead() -> None:
+    text = document(BODIES[0])
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(subtree, "HOT", 0)
+        for settings in ({}, {"text_only": True}, {"prewrite": True}):
+            result = expand_string(text, "t.xacro", **settings)
+            assert not any(node.kind == WRITTEN for node in nodes(result.document)), settings
+        result = expand_string(text, "t.xacro", text_only=True, prewrite=True)
+        assert any(node.kind == WRITTEN for node in nodes(result.document))
+
+
+def compiled(text: str) -> Any:
+    root = loader.parse_source(SourceFile("t.xacro", f"<r {NS}>{text}</r>")).root
+    assert root is not None
+    return subtree.compile_subtree(root.elements()[0], HANDLERS, Expander.call_macro)
+
+
+@pytest.mark.parametrize("text", [
+    '<a x="${1}"><xacro:if value="1"><q/></xacro:if><b/></a>',   # a xacro tag
+    '<a x="${1}"><b/><!-- a comment --></a>',                    # a comment
+    '<a x="${1}"><b/>${2}</a>',                                  # an evaluated text beside an element
+    '<a x="${1}"><b/><![CDATA[c]]></a>',                         # CDATA
+])
+def test_subtrees_whose_text_depends_on_more_than_values_are_not_written_ahead(text: str) -> None:
+    build, _, written = compiled(text)
+    assert written is build
+
+
+def test_a_plain_subtree_has_a_written_variant_giving_a_written_node() -> None:
+    build, elements, written = compiled('<a x="${1}"><b y="2">${3}</b></a>')
+    assert written is not build and elements == 2
+    text = document('<a x="${i}"><b y="2">${i * 3}</b></a>')
+    assert same_written_or_walked(text)[0] is not None
+
+
+def test_a_written_node_needs_the_standard_indentation() -> None:
+    node = Written(lambda indent: f"{indent}<a/>\n", (), 4, 1)
+    root = Element("r", {}, [node])
+    doc = Document([root], root)
+    assert serialize(doc) == '<?xml version="1.0" ?>\n<r>\n  <a/>\n</r>\n'
+    with pytest.raises(SerializeError):
+        serialize(doc, indent="\t")
+
+
+def nodes(doc: Document) -> list[Any]:
+    found: list[Any] = []
+    pending: list[Any] = list(doc.children)
+    while pending:
+        node = pending.pop()
+        found.append(node)
+        if node.kind == ELEMENT:
+            pending.extend(node.children)
+    return found
+
+
+def limited(doc: Document, limit: int) -> str:
+    try:
+        return serialize(doc, limit=limit)
+    except SerializeError as exc:
+        return str(exc)
+
+
+@pytest.mark.parametrize("first", ["elements", "written"])
+def test_the_variant_a_run_does_not_need_is_compiled_at_its_first_call(first: str,
+                                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    """Compiling makes the variant the run calls; the other waits for a run that calls it
+    (a stand-in compiles it then), and both print what the walk prints."""
+    text = document(BODIES[1])
+    walked, _ = run(text, 10**9, written=False)
+    monkeypatch.setattr(subtree, "HOT", 0)
+    runs = [lambda: expand_string(text, "t.xacro").text, lambda: process_string(text, "t.xacro")]
+    if first == "written":
+        runs.reverse()
+    made: list[bool] = []
+    generated = subtree._generated
+
+    def counting(*args: Any) -> Any:
+        made.append(args[-1])
+        return generated(*args)
+
+    monkeypatch.setattr(subtree, "_generated", counting)
+    assert runs[0]() == walked
+    assert made == [first == "written"]
+    assert runs[1]() == walked and runs[0]() == walked and runs[1]() == walked
+    assert sorted(made) == [False, True]   # each variant once, on the shared tree
