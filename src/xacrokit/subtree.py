@@ -52,7 +52,7 @@ def compile_subtree(node: Element, handlers: dict[str, Callable[..., None]],
     `written` is what a run whose text alone is wanted calls instead (Context.prewrite): the
     same steps, but it returns the subtree's text as the serializer would write it
     (dom.Written), not elements. It is `build` itself for a subtree whose text depends on more
-    than its values (xacro tags, comments, a text with `$` beside other nodes: see _writable).
+    than its values (xacro tags, a text with `$` beside other nodes: see _writable).
     Only the variant a run calls (`written`) is compiled now; the other is at its first call.
     """
     size = _size(node)
@@ -152,8 +152,9 @@ def _size(root: Element) -> tuple[int, int] | None:
 
 def _writable(root: Element) -> bool:
     """Whether a subtree without xacro tags can be written ahead (compile_subtree's `written`):
-    elements and texts only, and a text with `$` only as its element's one child (elsewhere,
-    whether it is written at all depends on its value)."""
+    elements, texts and comments only, and a text with `$` only as its element's one child
+    (elsewhere, whether it is written at all depends on its value). (A parsed comment never
+    holds the '--' the serializer refuses: XML does not allow it.)"""
     pending = [root]
     while pending:
         children = pending.pop().children
@@ -161,7 +162,10 @@ def _writable(root: Element) -> bool:
             kind = child.kind
             if kind == ELEMENT:
                 pending.append(child)
-            elif kind != TEXT or ("$" in child.data and len(children) > 1):
+            elif kind == TEXT:
+                if "$" in child.data and len(children) > 1:
+                    return False
+            elif kind != COMMENT:
                 return False
     return True
 
@@ -289,7 +293,7 @@ class _Writer:
         """element() for a run whose text alone is wanted (compile_subtree's `written`): the
         same evaluations in the same order, and the element's text as the serializer writes
         it (attributes sorted by name; no children: one line; one text child: on the same line;
-        else each element and each text that is not blank on its own line)."""
+        else each element, comment and text that is not blank on its own line)."""
         _, _, codes = self.attribute_codes(node)
         tag = node.tag
         template.line(depth)
@@ -319,6 +323,9 @@ class _Writer:
             for child in children:
                 if child.kind == ELEMENT:
                     self.written(child, depth + 1, template)
+                elif child.kind == COMMENT:   # on its own line, not counted
+                    template.indent(depth + 1)
+                    template.text(f"<!--{child.data}-->\n")
                 elif child.data and not child.data.isspace():   # a text without `$`: _writable
                     template.line(depth + 1)
                     template.fixed(escape(child.data) + "\n")

@@ -61,6 +61,8 @@ BODIES = [
     '<a x="${i}">\n  text &amp; more\n  <b y="${p}"/>\n  \n  <c/>tail</a>',
     # deeper nesting, with a static child subtree inside an evaluated one
     '<a x="${i}"><b><c><d y="${i + 1}"/></c><s k="v"><t/></s></b></a>',
+    # comments: on their own lines, also as an element's one child
+    '<a x="${i}"><!-- first --><b y="${p}"/><!--second--><c><!-- lone --></c></a>',
     # values that are not text: numbers, a list, unicode
     '<a f="${p * 3}" n="${[1, 2]}" u="ü${i}"><b g="${10**20}"/></a>',
 ]
@@ -138,7 +140,7 @@ def compiled(text: str) -> Any:
 
 @pytest.mark.parametrize("text", [
     '<a x="${1}"><xacro:if value="1"><q/></xacro:if><b/></a>',   # a xacro tag
-    '<a x="${1}"><b/><!-- a comment --></a>',                    # a comment
+    '<a x="${1}"><b/><?pi data?></a>',                           # a processing instruction
     '<a x="${1}"><b/>${2}</a>',                                  # an evaluated text beside an element
     '<a x="${1}"><b/><![CDATA[c]]></a>',                         # CDATA
 ])
