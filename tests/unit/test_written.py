@@ -206,3 +206,49 @@ def test_the_variant_a_run_does_not_need_is_compiled_at_its_first_call(first: st
     assert made == [first == "written"]
     assert runs[1]() == walked and runs[0]() == walked and runs[1]() == walked
     assert sorted(made) == [False, True]   # each variant once, on the shared tree
+
+
+# -- random subtrees ----------------------------------------------------------------------------
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+VALUES = st.sampled_from(["1", "a&amp;b", "&lt;x&gt;", "&quot;q&quot;", "", " ", "ü", "${i}", "${s}",
+                          "${p * i}", "x${i}y", "${s + '&lt;'}", "${[i, p]}", "${'  '}", "${''}"])
+NAMES = st.sampled_from(["a", "b", "name", "xyz", "rpy", "zz", "m"])
+TEXTS = st.sampled_from(["t", "a &amp; b", " ", "\n  ", "x\ny", "&lt;&gt;", "ü", ""])
+
+
+@st.composite
+def subtrees(draw: Any, depth: int = 0) -> str:
+    """An element with random attributes and children (elements, texts, comments), as text."""
+    tag = draw(st.sampled_from(["link", "visual", "origin", "g", "box"]))
+    attrs = draw(st.dictionaries(NAMES, VALUES, max_size=4))
+    written = "".join(f' {name}="{value}"' for name, value in attrs.items())
+    kinds = ["children"] if depth == 0 else ["empty", "text", "evaluated", "children"] if depth < 3 else ["empty", "text"]
+    kind = draw(st.sampled_from(kinds))
+    if kind == "empty":
+        return f"<{tag}{written}/>"
+    if kind == "text":
+        return f"<{tag}{written}>{draw(TEXTS)}</{tag}>"
+    if kind == "evaluated":
+        return f"<{tag}{written}>{draw(st.sampled_from(['${s}', '${i}', 'a${p}b', '${s[1]}']))}</{tag}>"
+    parts = []
+    for _ in range(draw(st.integers(1, 3))):
+        part = draw(st.sampled_from(["element", "element", "text", "comment"]))
+        if part == "element":
+            parts.append(draw(subtrees(depth + 1)))
+        elif part == "text":
+            parts.append(draw(TEXTS))
+        else:
+            parts.append(f"<!--{draw(st.sampled_from([' c ', 'x', '']))}-->")
+    return f"<{tag}{written}>{''.join(parts)}</{tag}>"
+
+
+@settings(max_examples=150, deadline=None, database=None, derandomize=True)
+@given(body=subtrees(), cut=st.integers(0, 60))
+def test_random_subtrees_print_and_count_what_the_walk_does(body: str, cut: int) -> None:
+    text = document(body)
+    full, error = same_written_or_walked(text)
+    assert error is None and full is not None
+    same_written_or_walked(text, max_output_bytes=max(len(full) - cut, 0))
