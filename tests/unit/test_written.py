@@ -7,6 +7,7 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from xacrokit import loader, subtree
 from xacrokit.api import expand_string, process_string
@@ -209,9 +210,6 @@ def test_the_variant_a_run_does_not_need_is_compiled_at_its_first_call(first: st
 
 
 # -- random subtrees ----------------------------------------------------------------------------
-
-hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import given, settings, strategies as st  # noqa: E402
 
 VALUES = st.sampled_from(["1", "a&amp;b", "&lt;x&gt;", "&quot;q&quot;", "", " ", "ü", "${i}", "${s}",
                           "${p * i}", "x${i}y", "${s + '&lt;'}", "${[i, p]}", "${'  '}", "${''}"])
