@@ -126,13 +126,6 @@ def make_run_names(symbols: dict[str, Any], host: Host) -> frozenset[int]:
     return frozenset(map(id, made))
 
 
-def globals_and_callables(host: Host) -> tuple[dict[str, Any], frozenset[int]]:
-    """Every global symbol of a run, made at once, and the identities of every callable they
-    expose (what exposed_callables finds, without walking them)."""
-    symbols = run_globals()
-    return symbols, shared_callables() | make_run_names(symbols, host)
-
-
 def _run_symbols(host: Host) -> tuple[dict[str, Any], list[Callable[..., Any]]]:
     """The RUN_NAMES of one run (its python.*, math.* and xacro.* namespaces, and the
     deprecated direct names, which warn through `host`), and the functions made for it."""

@@ -97,11 +97,11 @@ def _generated(node: Element, handlers: dict[str, Callable[..., None]],
         f"    ({', '.join(f'k{i}' for i in range(len(writer.constants)))},) = K",
         *("    " + line for line in helpers),
         "    def build(x, macros, symbols, ctx):",
-        "        frame = ctx.frame",
+        # elements (the output frame) and shared static children are made by element() only
+        *([] if written else ["        frame = ctx.frame", "        share = ctx.share_static"]),
         "        policy = ctx.policy",
         "        quick_types, quick_int = policy.quick_text_types, policy.quick_int",
         "        max_out = ctx.options.max_output_bytes",
-        "        share = ctx.share_static",
         *(["        max_elements = ctx.options.max_elements"] if tags
           else [f"        ctx.elements += {elements}"]),
         *("        " + line for line in writer.lines),

@@ -11,14 +11,21 @@ import pytest
 from xacrokit.errors import XacroError
 from xacrokit.sandbox import SandboxError
 from xacrokit.namespace import (DIRECT_BUILTINS, PENDING, PYTHON_BUILTINS, RUN_NAMES, Namespace,
-                                exposed_callables, globals_and_callables, make_run_names,
-                                run_globals, shared_callables, tokenize)
+                                exposed_callables, make_run_names, run_globals, shared_callables,
+                                tokenize)
 from xacrokit.yamlio import YamlDict
 
 MATH_NAMES = {name for name in vars(math) if not name.startswith("_")}
 # The xacro namespace of xacro 2.1.1: yaml/file helpers, arg, the message functions, fatal, tokenize.
 XACRO_NAMES = {"load_yaml", "abs_filename", "dotify", "arg", "message", "warning", "error",
                "print_location", "fatal", "tokenize"}
+
+
+def globals_and_callables(host: Any) -> tuple[dict[str, Any], frozenset[int]]:
+    """Every global symbol of a run, its own names made at once (as the first use of one
+    makes them), and the identities of the callables the run lists for the sandbox."""
+    symbols = run_globals()
+    return symbols, shared_callables() | make_run_names(symbols, host)
 
 
 class FakeHost:
@@ -285,7 +292,7 @@ def test_round_is_bounded_but_rounds_like_python(symbols: dict[str, Any]) -> Non
 
 
 def test_the_callables_listed_with_the_globals_are_exactly_those_exposed(host: FakeHost) -> None:
-    """globals_and_callables lists the callables without walking the globals: the same set."""
+    """The run lists its callables without walking its globals: the same set."""
     symbols, ids = globals_and_callables(host)
     assert ids == exposed_callables(symbols)
 

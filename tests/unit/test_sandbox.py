@@ -214,7 +214,7 @@ def test_a_missing_lone_name_is_the_name_error_eval_gives() -> None:
 def test_our_functions_written_as_text_do_not_show_our_internals(expression: str) -> None:
     text = process_string(f'<robot xmlns:xacro="http://www.ros.org/wiki/xacro"><a v="${{{expression}}}"/></robot>')
     assert "&lt;function" in text   # as Python writes a function (escaped in the output)
-    assert "<locals>" not in text and "Policy" not in text and "globals_and_callables" not in text
+    assert "<locals>" not in text and "Policy" not in text and "_run_symbols" not in text
 
 
 # -- writing values as text ----------------------------------------------------------------------
