@@ -113,8 +113,18 @@ def one_run(run: Runner, out: str | None) -> dict[str, Any]:
     return {"ok": True, "wall": wall, "cpu": cpu, "rss_kb": rss_kb(), "chars": len(text)}
 
 
+def burst(run: Runner, count: int) -> dict[str, Any]:
+    """`count` runs one right after the other (no idle time between them): each one's times."""
+    results = [one_run(run, None) for _ in range(count)]
+    failed = next((r for r in results if not r["ok"]), None)
+    if failed:
+        return failed
+    return {"ok": True, "wall": [r["wall"] for r in results], "cpu": [r["cpu"] for r in results],
+            "rss_kb": rss_kb()}
+
+
 def serve(run: Runner, out: str | None) -> None:
-    """Answer `run` lines until `quit` or end of input."""
+    """Answer `run` and `burst N` lines until `quit` or end of input."""
     for line in sys.stdin:
         command = line.strip()
         if command == "quit":
@@ -123,6 +133,8 @@ def serve(run: Runner, out: str | None) -> None:
             result = one_run(run, out)
             out = None
             reply(result)
+        elif command.startswith("burst "):
+            reply(burst(run, int(command.split()[1])))
 
 
 def parse_args(argv: list[str]) -> argparse.Namespace:

@@ -26,6 +26,7 @@ class Plan:
     slow_s: float
     timeout_s: float
     clock: str = "wall"
+    burst: int = 0   # then this many runs back to back per side (0: none)
 
 
 @dataclass
@@ -43,6 +44,7 @@ class Side:
     label: str
     samples: list[float] = field(default_factory=list)
     cold: float | None = None
+    burst: list[float] = field(default_factory=list)   # runs back to back, the first one left out
     rss_kb: int | None = None
     error: str | None = None
     timeout: float | None = None
@@ -112,6 +114,16 @@ class Driver:
             return None
         return self.read(timeout)
 
+    def burst(self, count: int, timeout: float) -> dict[str, Any] | None:
+        """Ask for `count` runs back to back; None means it timed out or the driver died."""
+        assert self.proc.stdin is not None
+        try:
+            self.proc.stdin.write(f"burst {count}\n")
+            self.proc.stdin.flush()
+        except BrokenPipeError:
+            return None
+        return self.read(timeout * count)
+
     def close(self) -> None:
         """Stop the driver (politely, then by its pid)."""
         try:
@@ -161,8 +173,15 @@ def wants_more(side: Side, plan: Plan) -> bool:
     return not side.samples or spent + last <= plan.budget_s
 
 
+def record_burst(side: Side, result: dict[str, Any] | None, plan: Plan) -> None:
+    """Keep a burst's times but its first (that one follows the idle time the others do not)."""
+    if result is not None and result["ok"]:
+        side.burst = result[plan.clock][1:]
+
+
 def measure(case: Case, specs: Sequence[SideSpec], plan: Plan, work: Path) -> dict[str, Side]:
-    """Warm up every side once, then run them alternately (order flipped each round)."""
+    """Warm up every side once, then run them alternately (order flipped each round); then, if
+    the plan says so, a burst of runs back to back per side."""
     sides = {s.label: Side(s.label, skipped=s.skip) for s in specs}
     drivers: dict[str, Driver] = {}
     try:
@@ -185,6 +204,10 @@ def measure(case: Case, specs: Sequence[SideSpec], plan: Plan, work: Path) -> di
                                                          plan, first=False)]
             if not active:
                 break
+        if plan.burst > 1:
+            for label, driver in drivers.items():
+                if sides[label].ok:
+                    record_burst(sides[label], driver.burst(plan.burst, plan.timeout_s), plan)
     finally:
         for driver in drivers.values():
             driver.close()

@@ -129,6 +129,42 @@ def corpus_table(rows: list[dict[str, Any]]) -> str:
     return table(header, body)
 
 
+def back_to_back_table(rows: list[dict[str, Any]]) -> str:
+    """Medians of runs that follow one another at once, per side: each side's caches warm."""
+    body, ratios = [], []
+    for r in rows:
+        ref, ours = r["ref"].get("burst") or [], r["ours"].get("burst") or []
+        if not ref or not ours:
+            continue
+        ref_median, ours_median = statistics.median(ref), statistics.median(ours)
+        ratios.append(ref_median / ours_median)
+        body.append((r["robot"], fmt.fmt_time(ref_median), fmt.fmt_time(ours_median), fmt.fmt_ratio(ratios[-1]),
+                     fmt.fmt_ratio(r["ref"]["median"] / r["ours"]["median"]
+                                   if r["ref"].get("median") and r["ours"].get("median") else None)))
+    if not body:
+        return ""
+    body.append(("**geometric mean**", "", "", f"**{fmt.fmt_ratio(geomean(ratios))}**",
+                 fmt.fmt_ratio(geomean(targets.in_process_ratios(rows)) if targets.in_process_ratios(rows) else None)))
+    runs = len(next(r for r in rows if r["ours"].get("burst"))["ours"]["burst"])
+    intro = (f"The same drivers, then {runs + 1} runs back to back per side (the first left out): no "
+             "idle time before a run. In the alternating rounds above, each side waits while the other "
+             "runs, so ours waits as long as a reference run and the reference as long as one of ours; "
+             "on this VM a run after a longer wait finds colder caches and costs more, which weighs "
+             "most on the shorter run. Not a target: for comparison only.\n\n")
+    floor = _floor_back_to_back(rows)
+    return intro + table(["robot", "reference", "xacrokit", "ratio back to back", "ratio alternating"],
+                         body) + floor
+
+
+def _floor_back_to_back(rows: list[dict[str, Any]]) -> str:
+    pr2 = next((r for r in rows if (r.get("floor") or {}).get("burst") and r["ours"].get("burst")), None)
+    if not pr2:
+        return ""
+    floor, ours = statistics.median(pr2["floor"]["burst"]), statistics.median(pr2["ours"]["burst"])
+    return (f"\n\nBack to back, {pr2['robot']} takes {fmt.fmt_time(ours)} against the floor's "
+            f"{fmt.fmt_time(floor)}: {ours / floor:.1f}× the floor.")
+
+
 def floor_text(rows: list[dict[str, Any]]) -> str:
     pr2 = next((r for r in rows if "floor" in r), None)
     if not pr2 or not pr2["floor"].get("median"):
@@ -211,7 +247,7 @@ METHOD = """\
   Other people's work then does not count; on an idle machine both clocks agree within a few percent.
 - **In-process**: one driver process per side and case (`bench/driver.py`, run by `.venv-ref/bin/python`
   and `.venv/bin/python`; neither imports the other). The driver imports its library, runs once
-  (the *1st run*, cold; its `ru_maxrss` is the *peak RSS* of a fresh process doing one run), then the bench
+  (the *1st run*, cold; its `VmHWM` is the *peak RSS* of a fresh process doing one run), then the bench
   asks both drivers for runs alternately (order flipped every round). The reference's run is
   `xacro.process_file(path, mappings=...)` + `doc.toprettyxml(indent='  ')` (what its command writes),
   with `xacro.all_includes` and the substitution-args context reset before each run; ours is
@@ -220,9 +256,10 @@ METHOD = """\
   runs skip parsing, as a launch file expanding several descriptions that include the same macro
   files does; a subtree of such a tree expanded 16 times, in one run or over several, is compiled
   into one Python function (`subtree.py`). The *1st run* columns are
-  the runs without that reuse.
+  the runs without that reuse. Then each driver runs 11 times back to back (*back to back*,
+  the first of them left out): runs that follow no wait, for comparison only.
 - **CLI**: `.venv-ref/bin/xacro FILE args` vs `.venv/bin/xacro FILE args` as whole processes (wall time,
-  stdout to a pipe), one untimed warm-up each, then alternating; peak RSS from `wait4`.
+  stdout to a pipe), one untimed warm-up each, then alternating; peak RSS by GNU `/usr/bin/time -f %M`.
 - **Corpus**: every robot of `../shared/corpus`, run from `corpus/<robot>/src` with `robot.json`'s `top` and
   `args`, `$(find)` through an ament index prefix (`.cache/bench/ament/<robot>`), clean environment
   (PATH, HOME, LANG=C.UTF-8, AMENT_PREFIX_PATH).
@@ -252,6 +289,9 @@ def document(results: dict[str, Any], quick: bool) -> str:
     if results.get("corpus"):
         parts.append("## Corpus, in-process (API vs API)\n\n" + corpus_table(results["corpus"])
                      + "\n\n" + floor_text(results["corpus"]))
+        burst = back_to_back_table(results["corpus"])
+        if burst:
+            parts.append("### In-process, back to back\n\n" + burst)
     if results.get("cli"):
         parts.append("## Corpus, command line (whole process)\n\n" + cli_table(results["cli"]))
     for family in results.get("families", []):

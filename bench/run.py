@@ -78,9 +78,9 @@ def settings_from(argv: list[str]) -> Settings:
     partial = args.quick or only or robots
     output = args.output or (WORK / "RESULTS-partial.md" if partial else ROOT / "bench" / "RESULTS.md")
     if args.quick:
-        plans = Plan(2, 1.0, 1.0, 60.0), 2, Plan(2, 2.0, 1.0, 60.0), 20.0
+        plans = Plan(2, 1.0, 1.0, 60.0, burst=3), 2, Plan(2, 2.0, 1.0, 60.0), 20.0
     else:
-        plans = Plan(15, 3.0, 2.0, 300.0), 10, Plan(7, 6.0, 2.0, 300.0), 250.0
+        plans = Plan(15, 3.0, 2.0, 300.0, burst=11), 10, Plan(7, 6.0, 2.0, 300.0), 250.0
     in_process, cli_reps, scaling, limit = plans
     if args.reps:
         in_process.reps = scaling.reps = cli_reps = args.reps
