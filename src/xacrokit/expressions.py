@@ -125,6 +125,19 @@ def compile_expression(source: str) -> Compiled:
     return Compiled(text, lambda_code, True, rewriter.stores)
 
 
+def is_constant(source: str) -> bool:
+    """Whether an expression's value depends on its text alone: literals and operators, with no
+    name, call, attribute, assignment, comprehension or guarded operation (so every evaluation,
+    in any scope, gives the same value or the same error)."""
+    try:
+        compiled = compile_expression(source)
+    except ExpressionError:
+        return False
+    code = compiled.code
+    return (code is not None and not compiled.guarded and not code.co_names
+            and not any(type(c) is types.CodeType for c in code.co_consts))
+
+
 def _located(node: Any, ref: ast.AST) -> Any:
     """`node` with `ref`'s position (ast.fix_missing_locations' work, for one new node); `ref`
     is always an expression node with a position (parsed, or located here)."""

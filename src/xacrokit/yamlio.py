@@ -94,9 +94,10 @@ def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
 
 
 # Plain documents already read, by text, with their size: a memo of a pure function (like the
-# parsed trees). A document with unit tags is read every time (a tag's expression is
-# evaluated where it is loaded), and what is kept is never handed out: each load gets a copy
-# (aliases still share), since `${}` may change the data it is given (`.pop()`).
+# parsed trees). A document with unit tags is kept only when every tag's expression is a
+# constant (`!degrees 90`: expressions.is_constant); one naming anything is read every time
+# (it is evaluated where it is loaded). What is kept is never handed out: each load gets a
+# copy (aliases still share), since `${}` may change the data it is given (`.pop()`).
 PLAIN_BUDGET = 1024 * 1024   # characters of YAML text kept per generation
 _plain_read = WeighedMemo(PLAIN_BUDGET)
 
@@ -107,6 +108,8 @@ def load(text: str, loader: type | Callable[[], type], max_items: int,
 
     With `evaluate_unit` (the unit tags' callback), a plain block document is read without
     PyYAML (yamlplain); `loader` (a loader class, or a function making one) reads the rest.
+    `evaluate_unit` must give a constant expression the same value every time (Context's
+    evaluates it in a fresh scope): such a document is read once.
     """
     if evaluate_unit is not None:
         known = _plain_read.get(text)
@@ -126,10 +129,15 @@ def load(text: str, loader: type | Callable[[], type], max_items: int,
         data = _load_with_pyyaml(text, loader if isinstance(loader, type) else loader())
     size = expanded_size(data, max_items)
     _check_size(size, max_items)
-    if plain and not tagged:
+    if plain and (not tagged or _all_constant(tagged)):
         _plain_read.put(text, (data, size), len(text))
         data = _copied(data)
     return wrap(data)
+
+
+def _all_constant(expressions: list[str]) -> bool:
+    from .expressions import is_constant
+    return all(map(is_constant, expressions))
 
 
 def _check_size(size: int, max_items: int) -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import sys
 from pathlib import Path
@@ -63,6 +64,19 @@ def test_expand_string_normalises_line_ends() -> None:
     result = expand_string("<r>\r\n<a/>\r</r>")
     assert "\r" not in result.text
     assert result.text.endswith("<r>\n  <a/>\n</r>\n")
+
+
+def test_a_yaml_file_with_constant_unit_tags_gives_the_same_output_every_run(tmp_path: Path) -> None:
+    """Kept after its first read (its tags are constants), the document still follows its file."""
+    (tmp_path / "limits.yaml").write_text("upper: !degrees 90\nturn: !radians pi/2\n")
+    (tmp_path / "robot.xacro").write_text(robot(
+        "<xacro:property name=\"l\" value=\"${xacro.load_yaml('limits.yaml')}\"/>"
+        '<limit upper="${l.upper}" turn="${l.turn}"/>'))
+    path = str(tmp_path / "robot.xacro")
+    first, second = process_file(path), process_file(path)
+    assert first == second and f'upper="{math.pi / 2}"' in first and f'turn="{math.pi / 2}"' in first
+    (tmp_path / "limits.yaml").write_text("upper: !degrees 180\nturn: !radians pi/2\n")
+    assert f'upper="{math.pi}"' in process_file(path)
 
 
 def test_process_file_and_result(files: Path) -> None:

@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 
-from xacrokit.expressions import (ALLOWED_NODES, HELPERS, Compiled, ExpressionError,
+from xacrokit.expressions import (ALLOWED_NODES, HELPERS, Compiled, ExpressionError, is_constant,
                                   compile_expression)
 
 
@@ -427,3 +427,18 @@ def test_our_keyword_list_is_pythons() -> None:
 
     from xacrokit.expressions import KEYWORDS
     assert KEYWORDS == frozenset(keyword.kwlist)
+
+
+# -- constants ---------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("source", ["360.0", " -360.0 ", "2.0 * 180", "1/0", "(1, 2.5)", "'a' if 1 else 'b'",
+                                    "1e308 * 10", "'90'", "-(3 - 1) / 4"])
+def test_literals_and_operators_are_constant(source: str) -> None:
+    assert is_constant(source)
+
+
+@pytest.mark.parametrize("source", ["pi", "pi/2", "radians(90)", "x * 2", "math.pi", "'a' * 3",
+                                    "2 ** 100", "[i for i in (1, 2)]", "(y := 1)", "lambda: 1",
+                                    "1 +", "__import__", "[1, 2] + [3]", "1 in (1, 2)"])
+def test_anything_named_called_or_guarded_is_not_constant(source: str) -> None:
+    assert not is_constant(source)

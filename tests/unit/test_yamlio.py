@@ -327,14 +327,47 @@ def test_a_kept_document_is_still_refused_over_the_item_limit(monkeypatch: pytes
         yamlio.load(PLAIN, lambda: None, 3, _no_unit)
 
 
-def test_a_document_with_unit_tags_is_read_every_time(monkeypatch: pytest.MonkeyPatch) -> None:
-    """A tag's expression is evaluated where the document is loaded: never kept."""
+def test_a_document_whose_unit_tags_name_something_is_read_every_time(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A tag's expression that names anything is evaluated where the document is loaded: never kept."""
     _fresh_memo(monkeypatch)
     evaluated: list[str] = []
 
     def unit(text: str) -> Any:
         evaluated.append(text)
         return len(evaluated)
-    text = "angle: !degrees 90\n"
-    assert yamlio.load(text, lambda: None, 1000, unit)["angle"] != yamlio.load(text, lambda: None, 1000, unit)["angle"]
-    assert evaluated == ["90", "90"]
+    text = "angle: !degrees 90\nturn: !radians pi/2\n"
+    assert yamlio.load(text, lambda: None, 1000, unit)["turn"] != yamlio.load(text, lambda: None, 1000, unit)["turn"]
+    assert evaluated == ["90", "pi/2", "90", "pi/2"]
+
+
+def test_a_document_whose_unit_tags_are_constants_is_read_once(monkeypatch: pytest.MonkeyPatch) -> None:
+    """`!degrees -360.0` has the same value at every load: the document is kept, and each load
+    gets its own copy of the values computed the first time."""
+    _fresh_memo(monkeypatch)
+    evaluated: list[str] = []
+
+    def unit(text: str) -> Any:
+        evaluated.append(text)
+        return {"-360.0": -360.0, "2.0*180": 360.0}[text]
+    text = "limits:\n  lower: !degrees -360.0\n  upper: !degrees 2.0*180\n  names: [a, b]\n"
+    first = yamlio.load(text, lambda: None, 1000, unit)
+    dict.get(dict.get(first, "limits"), "names").pop()
+    second = yamlio.load(text, lambda: None, 1000, unit)
+    assert evaluated == ["-360.0", "2.0*180"]
+    assert second.limits.lower == pytest.approx(-2 * math.pi) and second.limits.upper == pytest.approx(2 * math.pi)
+    assert second.limits.names == ["a", "b"] and first.limits.names == ["a"]
+
+
+def test_a_document_whose_unit_tag_fails_is_not_kept(monkeypatch: pytest.MonkeyPatch) -> None:
+    _fresh_memo(monkeypatch)
+    calls: list[str] = []
+
+    def unit(text: str) -> Any:
+        calls.append(text)
+        raise ValueError("cannot")
+    counts = []
+    for _ in range(2):
+        with pytest.raises(ValueError, match="cannot"):
+            yamlio.load("angle: !degrees 1/0\n", make_loader(unit), 1000, unit)
+        counts.append(len(calls))
+    assert calls and set(calls) == {"1/0"} and counts[1] == 2 * counts[0]
