@@ -369,12 +369,19 @@ class Context:
         holder = self.marker_list
         if holder is not None:
             marker = self.marker
-            for index in range(len(holder) - 1, -1, -1):
-                if holder[index] is marker:
-                    del holder[index]
-                    if self.floors:
-                        self._shift_floors(holder, index)
-                    break
+            # the last occurrence, looked for from the end; it is nearly always one of the last
+            # two nodes (the marker, then the indentation before this tag)
+            index = len(holder) - 2
+            if index < 0 or holder[index + 1] is marker:
+                index += 1
+            elif holder[index] is not marker:
+                index -= 1
+                while index >= 0 and holder[index] is not marker:
+                    index -= 1
+            if index >= 0 and holder[index] is marker:
+                del holder[index]
+                if self.floors:
+                    self._shift_floors(holder, index)
             self.marker_list = None
         self.marker_generation += 1
         return self.marker_generation
