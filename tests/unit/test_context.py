@@ -391,3 +391,35 @@ def test_did_you_mean_offers_the_globals_not_made_yet(typo: str, name: str) -> N
     with pytest.raises(XacroError) as caught:
         expand_string(f'<robot {XACRO_NS}><a b="${{{typo}}}"/></robot>')
     assert f"(did you mean '{name}'?)" in str(caught.value)
+
+
+# -- the comment-removal marker -----------------------------------------------------------------------
+
+@pytest.mark.parametrize("before, after", [(0, 0), (0, 1), (0, 2), (3, 5), (2, 0), (7, 1)])
+def test_move_marker_takes_the_marker_out_wherever_it_is(before: int, after: int) -> None:
+    from xacrokit.dom import Text
+    ctx = make_context()
+    nodes = [Text(f"b{i}") for i in range(before)] + [ctx.marker] + [Text(f"a{i}") for i in range(after)]
+    holder = list(nodes)
+    ctx.marker_list = holder
+    generation = ctx.marker_generation
+    assert ctx.move_marker() == generation + 1
+    assert holder == [n for n in nodes if n is not ctx.marker] and ctx.marker_list is None
+
+
+def test_move_marker_removes_the_last_of_two_and_keeps_floors_right() -> None:
+    from xacrokit.dom import Text
+    ctx = make_context()
+    x, y, z, w = (Text(t) for t in "xyzw")
+    holder = [ctx.marker, x, ctx.marker, y, z, w]
+    ctx.marker_list = holder
+    ctx.floors[id(holder)] = [1, 4]   # expansions starting at 1 and at 4 (after the second marker)
+    ctx.move_marker()
+    assert holder == [ctx.marker, x, y, z, w]
+    assert ctx.floors[id(holder)] == [1, 3]
+
+
+def test_move_marker_without_a_placed_marker_only_counts() -> None:
+    ctx = make_context()
+    generation = ctx.marker_generation
+    assert ctx.move_marker() == generation + 1 and ctx.marker_list is None
