@@ -248,10 +248,18 @@ class Expander:
         ctx = self.ctx
         marker = self.remove_previous_comments(container.children, has_next)
         ctx.here = node.pos
-        name, value, default, remove, scope, lazy = self.attributes(
-            node, ["name"], ["value", "default", "remove", "scope", "lazy_eval"])
+        plain = node.read
         try:
-            self._property(node, symbols, name, value, default, remove, scope, lazy)
+            if type(plain) is tuple:   # a parsed name="..." value="..." tag defined before
+                symbols.define(plain[0], plain[1], lazy=True, where=(node, "value"))
+            else:
+                name, value, default, remove, scope, lazy = self.attributes(
+                    node, ["name"], ["value", "default", "remove", "scope", "lazy_eval"])
+                self._property(node, symbols, name, value, default, remove, scope, lazy)
+                if node.read is True and len(node.attrs) == 2 and value is not None and "$" not in name:
+                    # nothing but a valid name and a value, and a parsed tag's attributes never
+                    # change: next time it is what _property did for it, without the checks
+                    node.read = (name, value)
         except XacroError as err:
             raise self._place(err, node.pos)
         self.finish(marker, container.children)

@@ -171,6 +171,34 @@ def test_what_a_tag_read_is_kept_and_its_warning_and_error_come_every_time() -> 
         assert "missing attribute 'name'" in str(fails(missing))
 
 
+def test_only_a_parsed_tag_with_just_a_plain_name_and_a_value_is_noted_as_plain() -> None:
+    """Element.read: (name, value) for `<xacro:property name="a" value="..."/>` once handled;
+    any other attribute, or a name with `${}`, keeps the whole handler."""
+    from xacrokit import loader
+    from xacrokit.source import SourceFile
+    text = robot('<xacro:property name="a" value="${1}"/><xacro:property name="b" default="1"/>'
+                 '<xacro:property name="${\'c\'}" value="1"/><xacro:property name="d" value="1" scope="global"/>'
+                 '<xacro:property name="e"><x/></xacro:property>')
+    expand_string(text, "plain-notes.xacro")
+    tags = loader.parse_shared(SourceFile("plain-notes.xacro", text)).root.children
+    assert [t.read for t in tags] == [("a", "${1}"), True, True, True, True]
+
+
+def test_a_plain_property_defines_the_same_at_every_use() -> None:
+    """What the noted tag does is what the handler did: lazy, typed, warned, located."""
+    body = ('<xacro:macro name="m" params="x"><xacro:property name="a" value="${x*2}"/>'
+            '<xacro:property name="n" value="3"/><xacro:property name="pi" value="4"/>'
+            '<l a="${a}" n="${n/2}"/></xacro:macro><xacro:m x="1"/><xacro:m x="2"/>')
+    for _ in range(2):   # the second run shares the parsed tree and its notes
+        assert out(body) == inner('<l a="2" n="1.5"/>', '<l a="4" n="1.5"/>')
+        assert warnings_of(body) == ["redefining global symbol: pi"] * 2
+    failing = ('<xacro:macro name="m" params="x">\n<xacro:property name="a" value="${x/0}"/>'
+               '<l a="${a}"/></xacro:macro><xacro:m x="1"/>')
+    for _ in range(2):
+        err = fails(failing)
+        assert (err.pos.line, "while evaluating property 'a'" in err.notes) == (2, True)
+
+
 @pytest.mark.parametrize("name, message", [
     ("1a", "Property names must be valid python identifiers: 1a"),
     ("class", "Property names must be valid python identifiers: class"),
