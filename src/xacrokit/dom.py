@@ -46,7 +46,7 @@ class Element:
         self.build: Any = False
         # the expander's note on a parsed xacro tag: True once its handler found no unknown
         # attribute on it (Expander.attributes); for a plain property tag, (name, value)
-        # (Expander.property)
+        # (Expander.property); for a macro call, its CallLayout (Expander.call_layout)
         self.read: Any = None
 
     def elements(self) -> list[Element]:

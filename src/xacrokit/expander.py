@@ -533,12 +533,15 @@ class Expander:
                  "raise the limit with --max-macro-depth N if it really needs to go deeper")
         local_symbols = Scope(scoped_symbols, ctx)
         local_macros = Scope(scoped_macros, ctx) if macro.may_define else scoped_macros
-        params = list(macro.params)
+        layout = node.read
+        if type(layout) is not CallLayout or layout.params is not macro.params or layout.defaults is not macro.defaults:
+            layout = self.call_layout(node, macro)
+        # no new local here: this frame's size moves where deep recursions cross CPython's
+        # frame-stack chunks (see DEVELOPERS.md), and the security suite's CPU limits notice
         for attr, value in node.attrs.items():
-            if attr not in params:
+            if attr == layout.invalid:   # after evaluating the ones before it, as the reference does
                 fail(f'Invalid parameter "{attr}"', self.name_at(node, attr), stack=ctx.frame,
                      hint=_param_hint(macro, attr))
-            params.remove(attr)
             local_symbols.define(attr, self.evaluate(node, attr, value, symbols), lazy=False)
         # The call element's children (the blocks) are expanded in the caller's scope first.
         blocks: list[Element] = []
@@ -552,33 +555,26 @@ class Expander:
                 ctx.prewrite = prewrite
             blocks = [c for c in call.children if c.kind == ELEMENT]
         used = 0
-        for param in list(params):
-            if param[0] == "*":
-                if used >= len(blocks):
-                    fail("Not enough blocks", self.tag_at(node), stack=frame,
-                         hint=f"macro '{name}' takes {sum(p[0] == '*' for p in macro.params)} "
-                              f"block(s): {macro.signature()}")
-                params.remove(param)
-                local_symbols.set_raw(param, blocks[used])
-                used += 1
+        for param in layout.blocks:
+            if used >= len(blocks):
+                fail("Not enough blocks", self.tag_at(node), stack=frame,
+                     hint=f"macro '{name}' takes {sum(p[0] == '*' for p in macro.params)} "
+                          f"block(s): {macro.signature()}")
+            local_symbols.set_raw(param, blocks[used])
+            used += 1
         if used < len(blocks):
             fail(f'Unused block "{blocks[used].tag}"', blocks[used].pos or node.pos, stack=frame,
                  hint=f"macro '{name}' takes {used} block(s): {macro.signature()}")
-        for param in list(params):
-            if param[0] == "*":
-                continue
-            forward, default = macro.defaults.get(param, (None, None))
-            if forward is not None or default is not None:
-                try:
-                    value = self.default_value(forward, default, symbols, name)
-                except XacroError as err:
-                    raise self._locate_default(err, macro, default, node, frame)
-                local_symbols.define(param, value, lazy=False)
-                params.remove(param)
-        if params:
-            fail(f"Undefined parameters [{','.join(params)}]", self.tag_at(node), stack=frame,
+        for param, forward, default in layout.defaulted:
+            try:
+                value = self.default_value(forward, default, symbols, name)
+            except XacroError as err:
+                raise self._locate_default(err, macro, default, node, frame)
+            local_symbols.define(param, value, lazy=False)
+        if layout.missing:
+            fail(f"Undefined parameters [{','.join(layout.missing)}]", self.tag_at(node), stack=frame,
                  hint=f"macro '{name}' is declared with params=\"{macro.signature()}\"; pass "
-                      + " ".join(f'{p}="..."' for p in params))
+                      + " ".join(f'{p}="..."' for p in layout.missing))
         outer = ctx.frame
         ctx.frame = frame
         try:
@@ -589,6 +585,32 @@ class Expander:
         marker = self.remove_previous_comments(container.children, has_next, end=start)
         self.import_namespaces(container, attrs, node)
         self.finish(marker, container.children)
+
+    def call_layout(self, node: Element, macro: Macro) -> CallLayout:
+        """How a call tag's attributes meet the macro's parameters: the first attribute that is
+        none, which parameters are left for blocks, which take their defaults (in order) and
+        which are missing. It depends on the tag's attribute names and the parameter list
+        alone, so a parsed tag keeps it (Element.read) while it calls macros with the same
+        (shared, parsed) parameters."""
+        params = list(macro.params)
+        invalid = None
+        for attr in node.attrs:
+            if attr not in params:
+                invalid = attr   # the call fails there (the first attribute that is no parameter)
+                break
+            params.remove(attr)
+        blocks = tuple(p for p in params if p[0] == "*")
+        rest = [p for p in params if p[0] != "*"]
+        defaulted = []
+        for param in list(rest):
+            forward, default = macro.defaults.get(param, (None, None))
+            if forward is not None or default is not None:
+                defaulted.append((param, forward, default))
+                rest.remove(param)
+        layout = CallLayout(macro.params, macro.defaults, invalid, blocks, tuple(defaulted), tuple(rest))
+        if node.build is not False:   # a parsed tag: its attributes never change
+            node.read = layout
+        return layout
 
     def _locate_default(self, err: XacroError, macro: Macro, default: str | None, call: Element,
                         frame: Frame) -> XacroError:
@@ -724,6 +746,21 @@ class Expander:
         if err.frame is None:
             err.frame = self.ctx.frame
         return err
+
+
+class CallLayout:
+    """Expander.call_layout's answer, for one call tag and one parameter list."""
+
+    __slots__ = ("params", "defaults", "invalid", "blocks", "defaulted", "missing")
+
+    def __init__(self, params: list[str], defaults: dict, invalid: str | None, blocks: tuple[str, ...],
+                 defaulted: tuple[tuple[str, str | None, str | None], ...], missing: tuple[str, ...]) -> None:
+        self.params = params        # the macro's parameter list and defaults it was made for
+        self.defaults = defaults
+        self.invalid = invalid      # the first attribute that is no parameter (the rest is then moot)
+        self.blocks = blocks        # the block parameters, in order
+        self.defaulted = defaulted  # (parameter, forwarded name, default) not given, in order
+        self.missing = missing      # parameters neither given nor defaulted
 
 
 HANDLERS: dict[str, Callable[..., None]] = {

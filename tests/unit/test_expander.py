@@ -344,6 +344,30 @@ def test_macro_invalid_parameter_located_at_its_name() -> None:
     assert err.hint == 'did you mean \'width\'? (macro \'m\' is declared with params="width")'
 
 
+def test_macro_attributes_before_an_invalid_one_are_evaluated_first() -> None:
+    """As the reference: each attribute is checked, then evaluated, in order."""
+    assert "name 'nope' is not defined" in fails(
+        '<xacro:macro name="m" params="a"/><xacro:m a="${nope}" z="1"/>').message
+    assert fails('<xacro:macro name="m" params="a"/><xacro:m z="1" a="${nope}"/>').message == \
+        'Invalid parameter "z"'
+
+
+def test_a_call_tag_follows_its_macros_parameters_when_they_change() -> None:
+    """The same parsed call tag (in a macro) meets three definitions of `m`: its parameter
+    layout (Element.read) is remade for each parameter list, in every run."""
+    caller = '<xacro:macro name="caller"><xacro:m a="1"><b/></xacro:m></xacro:macro>'
+    body = (caller + '<xacro:macro name="m" params="a *x b:=2"><l v="${a}${b}"/></xacro:macro><xacro:caller/>'
+            '<xacro:macro name="m" params="*x a c:=^|4"><l v="${a}${c}"/></xacro:macro><xacro:caller/>')
+    for _ in range(2):
+        assert out(body) == inner('<l v="12"/>', '<l v="14"/>')
+        err = fails(body + '<xacro:macro name="m" params="a d *x"/><xacro:caller/>')
+        assert err.message == "Undefined parameters [d]"
+        err = fails(body + '<xacro:macro name="m" params="a"/><xacro:caller/>')
+        assert err.message == 'Unused block "b"'
+        err = fails(body + '<xacro:macro name="m" params="b"/><xacro:caller/>')
+        assert err.message == 'Invalid parameter "a"'
+
+
 def test_macro_not_enough_blocks() -> None:
     err = fails('<xacro:macro name="m" params="*a *b"/><xacro:m><x/></xacro:m>')
     assert err.message == "Not enough blocks"
