@@ -139,12 +139,12 @@ def back_to_back_table(rows: list[dict[str, Any]]) -> str:
         ref_median, ours_median = statistics.median(ref), statistics.median(ours)
         ratios.append(ref_median / ours_median)
         body.append((r["robot"], fmt.fmt_time(ref_median), fmt.fmt_time(ours_median), fmt.fmt_ratio(ratios[-1]),
-                     fmt.fmt_ratio(r["ref"]["median"] / r["ours"]["median"]
-                                   if r["ref"].get("median") and r["ours"].get("median") else None)))
+                     fmt.ratio_cell(r["ref"], r["ours"])))
     if not body:
         return ""
+    alternating = targets.in_process_ratios(rows)
     body.append(("**geometric mean**", "", "", f"**{fmt.fmt_ratio(geomean(ratios))}**",
-                 fmt.fmt_ratio(geomean(targets.in_process_ratios(rows)) if targets.in_process_ratios(rows) else None)))
+                 fmt.fmt_ratio(geomean(alternating) if alternating else None)))
     runs = len(next(r for r in rows if r["ours"].get("burst"))["ours"]["burst"])
     intro = (f"The same drivers, then {runs + 1} runs back to back per side (the first left out): no "
              "idle time before a run. In the alternating rounds above, each side waits while the other "
