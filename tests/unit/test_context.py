@@ -11,7 +11,7 @@ import pytest
 
 from xacrokit.api import expand_string
 from xacrokit.context import UNTRUSTED_LIMITS, Context, FileGuard, Options
-from xacrokit.dom import Element
+from xacrokit.dom import Element, Text
 from xacrokit.errors import XacroError
 from xacrokit.namespace import PENDING
 from xacrokit.packages import PackageResolver
@@ -397,7 +397,6 @@ def test_did_you_mean_offers_the_globals_not_made_yet(typo: str, name: str) -> N
 
 @pytest.mark.parametrize("before, after", [(0, 0), (0, 1), (0, 2), (3, 5), (2, 0), (7, 1)])
 def test_move_marker_takes_the_marker_out_wherever_it_is(before: int, after: int) -> None:
-    from xacrokit.dom import Text
     ctx = make_context()
     nodes = [Text(f"b{i}") for i in range(before)] + [ctx.marker] + [Text(f"a{i}") for i in range(after)]
     holder = list(nodes)
@@ -408,7 +407,6 @@ def test_move_marker_takes_the_marker_out_wherever_it_is(before: int, after: int
 
 
 def test_move_marker_removes_the_last_of_two_and_keeps_floors_right() -> None:
-    from xacrokit.dom import Text
     ctx = make_context()
     x, y, z, w = (Text(t) for t in "xyzw")
     holder = [ctx.marker, x, ctx.marker, y, z, w]
