@@ -1,93 +1,22 @@
 """The expression compiler: every `${}`, `$(eval)` and YAML unit expression goes through here.
 
-Expressions are parsed with `ast`; every node at every depth is checked against an explicit list
-of allowed node types; names starting with `__` and attributes starting with `_` are refused.
-Attribute loads, calls, the operators that can allocate without bound, f-string formatting and
-every comprehension step are rewritten into calls of the sandbox's choke-point functions
-(sandbox.Policy), passed in as the parameters of a lambda so user code can neither name nor
-shadow them.
+A lone name is looked up, not run; plain arithmetic goes through the quick compiler
+(arithmetic.py); everything else through the general one (rewrite.py: `ast` parsing, the node
+whitelist, the rewrite of attribute access, calls and unbounded operators into calls of the
+sandbox's choke-point functions), imported only when an expression needs it. Both give the same
+code for what they both accept.
 """
 
 from __future__ import annotations
 
-# The C module behind `ast`: the same node classes, without ast.py's start-up cost
-import _ast as ast
 import types
 
+from .arithmetic import compile_arithmetic
+from .compiled import GENERATOR_COST, HELPERS, KEYWORDS, Compiled, ExpressionError
 from .memo import memoised
 
-TYPE_CHECKING = False
-if TYPE_CHECKING:
-    from typing import Any
-
-ALLOWED_NODES: frozenset[type] = frozenset({
-    ast.Expression, ast.BoolOp, ast.BinOp, ast.UnaryOp, ast.Lambda, ast.IfExp, ast.Dict, ast.Set,
-    ast.ListComp, ast.SetComp, ast.DictComp, ast.GeneratorExp, ast.Compare, ast.Call,
-    ast.FormattedValue, ast.JoinedStr, ast.Constant, ast.Attribute, ast.Subscript, ast.Starred,
-    ast.Name, ast.List, ast.Tuple, ast.Slice, ast.Load, ast.Store, ast.And, ast.Or, ast.Add,
-    ast.Sub, ast.Mult, ast.Div, ast.Mod, ast.Pow, ast.LShift, ast.RShift, ast.BitOr, ast.BitXor,
-    ast.BitAnd, ast.FloorDiv, ast.Invert, ast.Not, ast.UAdd, ast.USub, ast.Eq, ast.NotEq, ast.Lt,
-    ast.LtE, ast.Gt, ast.GtE, ast.Is, ast.IsNot, ast.In, ast.NotIn, ast.comprehension,
-    ast.arguments, ast.arg, ast.keyword, ast.NamedExpr,
-})
-
-# Python's keywords (keyword.kwlist of 3.11; a test checks them against the running Python's):
-# importing `keyword` is a noticeable part of a command's start-up
-KEYWORDS = frozenset((
-    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class",
-    "continue", "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if",
-    "import", "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try",
-    "while", "with", "yield"))
-
-# The names the rewritten code calls: the parameters of the lambda every guarded expression is
-# compiled into, in this order (sandbox.Policy passes its functions in the same order).
-HELPERS = ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format",
-           "_xk_compare", "_xk_join")
-_ATTR, _CALL, _BINOP, _STORE, _TICK, _FORMAT, _COMPARE, _JOIN = HELPERS
-# every generator expression costs this much work when it is made (a chain of them is memory)
-GENERATOR_COST = 100
-_GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<", ast.Add: "+", ast.Mod: "%"}
-
-
-def _helper_arguments() -> ast.arguments:
-    """The guarded lambda's parameters, the helpers' names. Made once: compile() only reads an
-    AST, so every guarded expression shares this one (it is never changed)."""
-    params = []
-    for name in HELPERS:
-        param = ast.arg(arg=name)
-        param.lineno, param.col_offset, param.end_lineno, param.end_col_offset = 1, 0, 1, 0
-        params.append(param)
-    return ast.arguments(posonlyargs=[], args=params, kwonlyargs=[], kw_defaults=[], defaults=[])
-
-
-_HELPER_ARGUMENTS = _helper_arguments()
-
-
-class ExpressionError(Exception):
-    """An expression that cannot be compiled: bad syntax or a construct the sandbox refuses."""
-
-    def __init__(self, message: str, offset: int | None = None, length: int | None = None,
-                 hint: str | None = None) -> None:
-        super().__init__(message)
-        self.message = message
-        self.offset = offset      # 0-based offset inside the expression text as written
-        self.length = length
-        self.hint = hint
-
-
-class Compiled:
-    """A checked, compiled expression: plain code, or a lambda taking the choke-point functions."""
-
-    __slots__ = ("source", "code", "guarded", "stores", "name")
-
-    def __init__(self, source: str, code: types.CodeType | None, guarded: bool, stores: bool = False,
-                 name: str | None = None) -> None:
-        self.source = source
-        self.code = code
-        self.guarded = guarded
-        self.stores = stores   # uses `name := value`, which defines a property (as in xacro)
-        # a lone name (the most common expression) is looked up, not run: no code object
-        self.name = name
+__all__ = ["GENERATOR_COST", "HELPERS", "KEYWORDS", "Compiled", "ExpressionError",
+           "compile_expression", "is_constant"]
 
 
 @memoised(32768, second_use=True)
@@ -98,31 +27,11 @@ def compile_expression(source: str) -> Compiled:
             and text not in KEYWORDS):
         # a lone name, the most common expression: nothing to check or rewrite
         return Compiled(text, None, False, name=text)
-    lead = len(source) - len(source.lstrip())
-    try:
-        tree = compile(text, "<expression>", "eval", ast.PyCF_ONLY_AST)
-    except SyntaxError as exc:
-        offset = None
-        if exc.offset and (exc.lineno or 1) == 1:
-            offset = lead + min(exc.offset - 1, len(text))
-        raise ExpressionError(f"invalid syntax: {exc.msg}", offset, 1, _syntax_hint(text)) from None
-    except (ValueError, MemoryError, RecursionError) as exc:
-        raise ExpressionError(f"invalid expression: {str(exc) or 'it is too long or nested too deeply'}") from None
-    rewriter = _Rewriter()
-    try:
-        body = rewriter.visit(tree.body)
-    except ExpressionError as exc:
-        if exc.offset is not None:
-            exc.offset += lead
-        raise
-    except RecursionError:
-        raise ExpressionError("invalid expression: it is nested too deeply") from None
-    if not rewriter.guarded:
-        return Compiled(text, compile(ast.Expression(body), "<expression>", "eval"), False)
-    wrapper = ast.Expression(_located(ast.Lambda(args=_HELPER_ARGUMENTS, body=body), body))
-    module = compile(wrapper, "<expression>", "eval")
-    lambda_code = next(c for c in module.co_consts if isinstance(c, types.CodeType))
-    return Compiled(text, lambda_code, True, rewriter.stores)
+    quick = compile_arithmetic(text)
+    if quick is not None:
+        return Compiled(text, quick[0], quick[1])
+    from .rewrite import compile_checked
+    return compile_checked(source, text)
 
 
 def is_constant(source: str) -> bool:
@@ -136,185 +45,3 @@ def is_constant(source: str) -> bool:
     code = compiled.code
     return (code is not None and not compiled.guarded and not code.co_names
             and not any(type(c) is types.CodeType for c in code.co_consts))
-
-
-def _located(node: Any, ref: ast.AST) -> Any:
-    """`node` with `ref`'s position (ast.fix_missing_locations' work, for one new node); `ref`
-    is always an expression node with a position (parsed, or located here)."""
-    node.lineno, node.col_offset = ref.lineno, ref.col_offset
-    node.end_lineno, node.end_col_offset = ref.end_lineno, ref.end_col_offset
-    return node
-
-
-def _syntax_hint(text: str) -> str | None:
-    """A hint for the usual slips: unbalanced brackets and unclosed quotes."""
-    for opening, closing, what in (("(", ")", "parentheses"), ("[", "]", "brackets")):
-        opened, closed = text.count(opening), text.count(closing)
-        if opened != closed:
-            return f"the {what} do not balance: {opened} '{opening}' but {closed} '{closing}'"
-    if text.count("'") % 2 or text.count('"') % 2:
-        return "a string is not closed: check the quotes"
-    return None
-
-
-def _check_node(node: ast.AST) -> None:
-    """Refuse a node the sandbox does not allow (every node of the tree passes here once)."""
-    kind = type(node)
-    if kind not in ALLOWED_NODES:
-        raise ExpressionError(f"{_describe(node)} is not allowed in expressions",
-                              getattr(node, "col_offset", None))
-    if kind is ast.Name:
-        name = node.id
-        if name.startswith("__"):
-            raise ExpressionError(f"Use of invalid name(s): {name}", node.col_offset, len(name))
-        if name.startswith("_xk_"):
-            raise ExpressionError(f"the name '{name}' is reserved", node.col_offset, len(name))
-    elif kind is ast.Attribute and node.attr.startswith("_"):
-        raise ExpressionError(f"access to attribute '{node.attr}' is not allowed",
-                              getattr(node, "end_col_offset", node.col_offset))
-    elif kind is ast.arg and node.arg.startswith("_xk_"):
-        raise ExpressionError(f"the name '{node.arg}' is reserved", node.col_offset)
-
-
-def _describe(node: ast.AST) -> str:
-    names = {ast.NamedExpr: "assignment (:=)", ast.Await: "await", ast.Yield: "yield",
-             ast.YieldFrom: "yield from"}
-    return names.get(type(node), f"the construct {type(node).__name__}")
-
-
-def _is_number(node: ast.AST, kinds: tuple[type, ...] = (int, float)) -> bool:
-    return type(node) is ast.Constant and type(node.value) in kinds
-
-
-class _Rewriter:
-    """One pass over the tree: check every node, and route attribute loads, calls and the
-    operators that can allocate without bound through the choke-point functions."""
-
-    def __init__(self) -> None:
-        self.guarded = False
-        self.stores = False
-        self.special = {ast.NamedExpr: self.visit_NamedExpr, ast.Attribute: self.visit_Attribute,
-                        ast.Call: self.visit_Call, ast.BinOp: self.visit_BinOp,
-                        ast.comprehension: self.visit_comprehension,
-                        ast.JoinedStr: self.visit_JoinedStr, ast.Compare: self.visit_Compare,
-                        ast.Subscript: self.visit_Subscript,
-                        ast.GeneratorExp: self.visit_GeneratorExp}
-
-    def visit(self, node: Any) -> Any:
-        kind = type(node)
-        if kind is ast.Constant:   # a leaf: nothing below it to check or rewrite
-            return node
-        _check_node(node)
-        if kind is ast.Name and type(node.ctx) is ast.Load:   # a leaf too (its ctx is allowed)
-            return node
-        special = self.special.get(kind)
-        if special is not None:
-            return special(node)
-        self.generic_visit(node)
-        return node
-
-    def generic_visit(self, node: ast.AST) -> None:
-        for field in node._fields:
-            value = getattr(node, field, None)
-            if type(value) is list:
-                for index, item in enumerate(value):
-                    if isinstance(item, ast.AST):
-                        value[index] = self.visit(item)
-            elif isinstance(value, ast.AST):
-                setattr(node, field, self.visit(value))
-
-    def _call(self, helper: str, args: list, ref: ast.AST, keywords: list | None = None) -> ast.Call:
-        self.guarded = True
-        func = _located(ast.Name(id=helper, ctx=ast.Load()), ref)
-        return _located(ast.Call(func=func, args=args, keywords=keywords or []), ref)
-
-    def visit_NamedExpr(self, node: ast.NamedExpr) -> ast.AST:
-        self.stores = True
-        _check_node(node.target)
-        value = self.visit(node.value)
-        return self._call(_STORE, [_located(ast.Constant(node.target.id), node), value], node)
-
-    def visit_Attribute(self, node: ast.Attribute) -> ast.AST:
-        if type(node.ctx) is not ast.Load:
-            raise ExpressionError("assigning to an attribute is not allowed in expressions",
-                                  node.col_offset)
-        value = self.visit(node.value)
-        return self._call(_ATTR, [value, _located(ast.Constant(node.attr), node)], node)
-
-    def visit_Call(self, node: ast.Call) -> ast.AST:
-        func = self.visit(node.func)
-        args = [self.visit(a) for a in node.args]
-        keywords = [self.visit(k) for k in node.keywords]
-        return self._call(_CALL, [func, *args], node, keywords)
-
-    def visit_BinOp(self, node: ast.BinOp) -> ast.AST:
-        _check_node(node.op)
-        left, right = self.visit(node.left), self.visit(node.right)
-        op = type(node.op)
-        symbol = _GUARDED_OPS.get(op)
-        # With a number on one side these cannot build anything big: `x + 1` and `x * 0.5`
-        # compute (or raise TypeError); a float neither repeats a sequence nor grows an integer.
-        if symbol is not None and (
-                (op is ast.Add and (_is_number(left) or _is_number(right)))
-                or (op in (ast.Mult, ast.Pow)
-                    and (_is_number(left, (float,)) or _is_number(right, (float,))))):
-            symbol = None
-        if symbol is None:
-            node.left, node.right = left, right
-            return node
-        return self._call(_BINOP, [_located(ast.Constant(symbol), node), left, right], node)
-
-    def visit_comprehension(self, node: ast.comprehension) -> ast.AST:
-        # Every step of every comprehension is counted, so nested loops cannot run unbounded.
-        self.generic_visit(node)
-        node.ifs.insert(0, self._call(_TICK, [], node.iter))
-        return node
-
-    def visit_Subscript(self, node: ast.Subscript) -> ast.AST:
-        if type(node.ctx) is not ast.Load:
-            # `[0 for s['x'] in ...]` would write into a scope or a namespace
-            raise ExpressionError("assigning to an item is not allowed in expressions",
-                                  node.col_offset)
-        self.generic_visit(node)
-        return node
-
-    def visit_Compare(self, node: ast.Compare) -> ast.AST:
-        # `x in big` and `a == b` of big containers walk them: the work is counted
-        _check_node(node)
-        left = self.visit(node.left)
-        comparators = [self.visit(c) for c in node.comparators]
-        for op in node.ops:
-            _check_node(op)
-        if all(_is_number(c) or (type(c) is ast.Constant and type(c.value) is str)
-               for c in comparators) and not any(type(op) in (ast.In, ast.NotIn) for op in node.ops):
-            node.left, node.comparators = left, comparators
-            return node   # against a constant: nothing to walk
-        names = [_located(ast.Constant(type(op).__name__), node) for op in node.ops]
-        ops = _located(ast.Tuple(elts=names, ctx=ast.Load()), node)
-        return self._call(_COMPARE, [ops, left, *comparators], node)
-
-    def visit_GeneratorExp(self, node: ast.GeneratorExp) -> ast.AST:
-        self.generic_visit(node)
-        cost = _located(ast.Constant(GENERATOR_COST), node)
-        # `_xk_tick(cost) and (genexp)`: tick returns True, so the value is the generator
-        return _located(ast.BoolOp(op=ast.And(), values=[self._call(_TICK, [cost], node), node]), node)
-
-    def visit_JoinedStr(self, node: ast.JoinedStr) -> ast.AST:
-        # f'{a}{b}': each field is formatted by the format helper and the pieces are joined one
-        # at a time with a size check, so no more than the limit is ever held
-        joined: ast.AST = _located(ast.Constant(""), node)
-        for value in node.values:
-            _check_node(value)
-            piece = self._formatted(value) if type(value) is ast.FormattedValue else value
-            joined = self._call(_JOIN, [joined, piece], node)
-        return joined
-
-    def _formatted(self, node: ast.FormattedValue) -> ast.AST:
-        # f"{x:{width}}": the spec (itself an f-string) is built first, so the width is checked
-        # before anything is allocated
-        value = self.visit(node.value)
-        spec = (self.visit(node.format_spec) if node.format_spec is not None
-                else _located(ast.Constant(""), node))
-        conversion = _located(ast.Constant(node.conversion), node)
-        return self._call(_FORMAT, [value, conversion, spec], node)
-

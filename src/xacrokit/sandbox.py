@@ -18,7 +18,7 @@ TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable, Iterable
 
-from .expressions import Compiled
+from .compiled import Compiled
 from .memo import memoised
 
 SAFE_VALUE_TYPES: tuple[type, ...] = (str, int, float, bool, complex, list, tuple, dict, set,

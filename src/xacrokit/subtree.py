@@ -121,7 +121,9 @@ def _factory(source: str) -> Callable[[tuple], Callable[..., Element]]:
                                  "eval_text": eval_text, "evaluate_compiled": evaluate_compiled,
                                  "reraise": _reraise, "Exception": Exception, "str": str,
                                  "type": type, "len": len, "int": int, "__builtins__": {}}
-    exec(compile(source, "<xacrokit subtree>", "exec"), namespace)   # noqa: S102 - our own code
+    # exec of the source, not of compile()'s code: the first compile() sets up every AST node
+    # type, time a command whose expressions are plain arithmetic never spends otherwise
+    exec(source, namespace)   # noqa: S102 - our own code
     return namespace["_make"]
 
 

@@ -1,4 +1,5 @@
-"""Unit tests for xacrokit.expressions: the AST whitelist, the rewrite into helpers, syntax errors."""
+"""Unit tests for xacrokit.expressions and the general compiler behind it (xacrokit.rewrite): the AST
+whitelist, the rewrite into helpers, syntax errors."""
 
 from __future__ import annotations
 
@@ -8,8 +9,8 @@ from typing import Any
 
 import pytest
 
-from xacrokit.expressions import (ALLOWED_NODES, HELPERS, Compiled, ExpressionError, is_constant,
-                                  compile_expression)
+from xacrokit.expressions import HELPERS, Compiled, ExpressionError, is_constant, compile_expression
+from xacrokit.rewrite import ALLOWED_NODES
 
 
 class Recorder:

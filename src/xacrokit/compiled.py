@@ -1,0 +1,50 @@
+"""What compiling an expression gives: Compiled code, ExpressionError, and the helpers' names."""
+
+from __future__ import annotations
+
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    import types
+
+# Python's keywords (keyword.kwlist of 3.11; a test checks them against the running Python's):
+# importing `keyword` is a noticeable part of a command's start-up
+KEYWORDS = frozenset((
+    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class",
+    "continue", "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if",
+    "import", "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try",
+    "while", "with", "yield"))
+
+# The choke-point functions every guarded expression receives as positional arguments, in this
+# order (sandbox.Policy passes its functions in the same order): the general compiler names them
+# as the lambda's parameters, the arithmetic one takes them as one tuple (arithmetic.py).
+HELPERS = ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format",
+           "_xk_compare", "_xk_join")
+# every generator expression costs this much work when it is made (a chain of them is memory)
+GENERATOR_COST = 100
+
+
+class ExpressionError(Exception):
+    """An expression that cannot be compiled: bad syntax or a construct the sandbox refuses."""
+
+    def __init__(self, message: str, offset: int | None = None, length: int | None = None,
+                 hint: str | None = None) -> None:
+        super().__init__(message)
+        self.message = message
+        self.offset = offset      # 0-based offset inside the expression text as written
+        self.length = length
+        self.hint = hint
+
+
+class Compiled:
+    """A checked, compiled expression: plain code, or a lambda taking the choke-point functions."""
+
+    __slots__ = ("source", "code", "guarded", "stores", "name")
+
+    def __init__(self, source: str, code: types.CodeType | None, guarded: bool, stores: bool = False,
+                 name: str | None = None) -> None:
+        self.source = source
+        self.code = code
+        self.guarded = guarded
+        self.stores = stores   # uses `name := value`, which defines a property (as in xacro)
+        # a lone name (the most common expression) is looked up, not run: no code object
+        self.name = name

@@ -1,0 +1,268 @@
+"""The general expression compiler: `ast` parsing, the node whitelist and the sandbox rewrite.
+
+Every node at every depth is checked against an explicit list of allowed node types; names
+starting with `__` and attributes starting with `_` are refused. Attribute loads, calls, the
+operators that can allocate without bound, f-string formatting and every comprehension step are
+rewritten into calls of the sandbox's choke-point functions (sandbox.Policy), passed in as the
+parameters of a lambda so user code can neither name nor shadow them. Imported only when an
+expression needs it (expressions.compile_expression): importing `_ast` and the first `compile()`
+set up every AST node type, a noticeable part of a command's run.
+"""
+
+from __future__ import annotations
+
+# The C module behind `ast`: the same node classes, without ast.py's start-up cost
+import _ast as ast
+import types
+
+from .compiled import GENERATOR_COST, HELPERS, Compiled, ExpressionError
+
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    from typing import Any
+
+ALLOWED_NODES: frozenset[type] = frozenset({
+    ast.Expression, ast.BoolOp, ast.BinOp, ast.UnaryOp, ast.Lambda, ast.IfExp, ast.Dict, ast.Set,
+    ast.ListComp, ast.SetComp, ast.DictComp, ast.GeneratorExp, ast.Compare, ast.Call,
+    ast.FormattedValue, ast.JoinedStr, ast.Constant, ast.Attribute, ast.Subscript, ast.Starred,
+    ast.Name, ast.List, ast.Tuple, ast.Slice, ast.Load, ast.Store, ast.And, ast.Or, ast.Add,
+    ast.Sub, ast.Mult, ast.Div, ast.Mod, ast.Pow, ast.LShift, ast.RShift, ast.BitOr, ast.BitXor,
+    ast.BitAnd, ast.FloorDiv, ast.Invert, ast.Not, ast.UAdd, ast.USub, ast.Eq, ast.NotEq, ast.Lt,
+    ast.LtE, ast.Gt, ast.GtE, ast.Is, ast.IsNot, ast.In, ast.NotIn, ast.comprehension,
+    ast.arguments, ast.arg, ast.keyword, ast.NamedExpr,
+})
+
+_ATTR, _CALL, _BINOP, _STORE, _TICK, _FORMAT, _COMPARE, _JOIN = HELPERS
+_GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<", ast.Add: "+", ast.Mod: "%"}
+
+
+def _helper_arguments() -> ast.arguments:
+    """The guarded lambda's parameters, the helpers' names. Made once: compile() only reads an
+    AST, so every guarded expression shares this one (it is never changed)."""
+    params = []
+    for name in HELPERS:
+        param = ast.arg(arg=name)
+        param.lineno, param.col_offset, param.end_lineno, param.end_col_offset = 1, 0, 1, 0
+        params.append(param)
+    return ast.arguments(posonlyargs=[], args=params, kwonlyargs=[], kw_defaults=[], defaults=[])
+
+
+_HELPER_ARGUMENTS = _helper_arguments()
+
+
+def compile_checked(source: str, text: str) -> Compiled:
+    """Parse, check and compile one expression (`text` is `source` stripped)."""
+    body, rewriter = checked_tree(source, text)
+    if not rewriter.guarded:
+        return Compiled(text, compile(ast.Expression(body), "<expression>", "eval"), False)
+    wrapper = ast.Expression(_located(ast.Lambda(args=_HELPER_ARGUMENTS, body=body), body))
+    module = compile(wrapper, "<expression>", "eval")
+    lambda_code = next(c for c in module.co_consts if isinstance(c, types.CodeType))
+    return Compiled(text, lambda_code, True, rewriter.stores)
+
+
+def checked_tree(source: str, text: str) -> tuple[Any, _Rewriter]:
+    """The checked and rewritten expression tree, and the rewriter (whether it guarded or
+    stored anything); ExpressionError with an offset into `source` when it is refused."""
+    lead = len(source) - len(source.lstrip())
+    try:
+        tree = compile(text, "<expression>", "eval", ast.PyCF_ONLY_AST)
+    except SyntaxError as exc:
+        offset = None
+        if exc.offset and (exc.lineno or 1) == 1:
+            offset = lead + min(exc.offset - 1, len(text))
+        raise ExpressionError(f"invalid syntax: {exc.msg}", offset, 1, _syntax_hint(text)) from None
+    except (ValueError, MemoryError, RecursionError) as exc:
+        raise ExpressionError(f"invalid expression: {str(exc) or 'it is too long or nested too deeply'}") from None
+    rewriter = _Rewriter()
+    try:
+        body = rewriter.visit(tree.body)
+    except ExpressionError as exc:
+        if exc.offset is not None:
+            exc.offset += lead
+        raise
+    except RecursionError:
+        raise ExpressionError("invalid expression: it is nested too deeply") from None
+    return body, rewriter
+
+
+def _located(node: Any, ref: ast.AST) -> Any:
+    """`node` with `ref`'s position (ast.fix_missing_locations' work, for one new node); `ref`
+    is always an expression node with a position (parsed, or located here)."""
+    node.lineno, node.col_offset = ref.lineno, ref.col_offset
+    node.end_lineno, node.end_col_offset = ref.end_lineno, ref.end_col_offset
+    return node
+
+
+def _syntax_hint(text: str) -> str | None:
+    """A hint for the usual slips: unbalanced brackets and unclosed quotes."""
+    for opening, closing, what in (("(", ")", "parentheses"), ("[", "]", "brackets")):
+        opened, closed = text.count(opening), text.count(closing)
+        if opened != closed:
+            return f"the {what} do not balance: {opened} '{opening}' but {closed} '{closing}'"
+    if text.count("'") % 2 or text.count('"') % 2:
+        return "a string is not closed: check the quotes"
+    return None
+
+
+def _check_node(node: ast.AST) -> None:
+    """Refuse a node the sandbox does not allow (every node of the tree passes here once)."""
+    kind = type(node)
+    if kind not in ALLOWED_NODES:
+        raise ExpressionError(f"{_describe(node)} is not allowed in expressions",
+                              getattr(node, "col_offset", None))
+    if kind is ast.Name:
+        name = node.id
+        if name.startswith("__"):
+            raise ExpressionError(f"Use of invalid name(s): {name}", node.col_offset, len(name))
+        if name.startswith("_xk_"):
+            raise ExpressionError(f"the name '{name}' is reserved", node.col_offset, len(name))
+    elif kind is ast.Attribute and node.attr.startswith("_"):
+        raise ExpressionError(f"access to attribute '{node.attr}' is not allowed",
+                              getattr(node, "end_col_offset", node.col_offset))
+    elif kind is ast.arg and node.arg.startswith("_xk_"):
+        raise ExpressionError(f"the name '{node.arg}' is reserved", node.col_offset)
+
+
+def _describe(node: ast.AST) -> str:
+    names = {ast.NamedExpr: "assignment (:=)", ast.Await: "await", ast.Yield: "yield",
+             ast.YieldFrom: "yield from"}
+    return names.get(type(node), f"the construct {type(node).__name__}")
+
+
+def _is_number(node: ast.AST, kinds: tuple[type, ...] = (int, float)) -> bool:
+    return type(node) is ast.Constant and type(node.value) in kinds
+
+
+class _Rewriter:
+    """One pass over the tree: check every node, and route attribute loads, calls and the
+    operators that can allocate without bound through the choke-point functions."""
+
+    def __init__(self) -> None:
+        self.guarded = False
+        self.stores = False
+        self.special = {ast.NamedExpr: self.visit_NamedExpr, ast.Attribute: self.visit_Attribute,
+                        ast.Call: self.visit_Call, ast.BinOp: self.visit_BinOp,
+                        ast.comprehension: self.visit_comprehension,
+                        ast.JoinedStr: self.visit_JoinedStr, ast.Compare: self.visit_Compare,
+                        ast.Subscript: self.visit_Subscript,
+                        ast.GeneratorExp: self.visit_GeneratorExp}
+
+    def visit(self, node: Any) -> Any:
+        kind = type(node)
+        if kind is ast.Constant:   # a leaf: nothing below it to check or rewrite
+            return node
+        _check_node(node)
+        if kind is ast.Name and type(node.ctx) is ast.Load:   # a leaf too (its ctx is allowed)
+            return node
+        special = self.special.get(kind)
+        if special is not None:
+            return special(node)
+        self.generic_visit(node)
+        return node
+
+    def generic_visit(self, node: ast.AST) -> None:
+        for field in node._fields:
+            value = getattr(node, field, None)
+            if type(value) is list:
+                for index, item in enumerate(value):
+                    if isinstance(item, ast.AST):
+                        value[index] = self.visit(item)
+            elif isinstance(value, ast.AST):
+                setattr(node, field, self.visit(value))
+
+    def _call(self, helper: str, args: list, ref: ast.AST, keywords: list | None = None) -> ast.Call:
+        self.guarded = True
+        func = _located(ast.Name(id=helper, ctx=ast.Load()), ref)
+        return _located(ast.Call(func=func, args=args, keywords=keywords or []), ref)
+
+    def visit_NamedExpr(self, node: ast.NamedExpr) -> ast.AST:
+        self.stores = True
+        _check_node(node.target)
+        value = self.visit(node.value)
+        return self._call(_STORE, [_located(ast.Constant(node.target.id), node), value], node)
+
+    def visit_Attribute(self, node: ast.Attribute) -> ast.AST:
+        if type(node.ctx) is not ast.Load:
+            raise ExpressionError("assigning to an attribute is not allowed in expressions",
+                                  node.col_offset)
+        value = self.visit(node.value)
+        return self._call(_ATTR, [value, _located(ast.Constant(node.attr), node)], node)
+
+    def visit_Call(self, node: ast.Call) -> ast.AST:
+        func = self.visit(node.func)
+        args = [self.visit(a) for a in node.args]
+        keywords = [self.visit(k) for k in node.keywords]
+        return self._call(_CALL, [func, *args], node, keywords)
+
+    def visit_BinOp(self, node: ast.BinOp) -> ast.AST:
+        _check_node(node.op)
+        left, right = self.visit(node.left), self.visit(node.right)
+        op = type(node.op)
+        symbol = _GUARDED_OPS.get(op)
+        # With a number on one side these cannot build anything big: `x + 1` and `x * 0.5`
+        # compute (or raise TypeError); a float neither repeats a sequence nor grows an integer.
+        if symbol is not None and (
+                (op is ast.Add and (_is_number(left) or _is_number(right)))
+                or (op in (ast.Mult, ast.Pow)
+                    and (_is_number(left, (float,)) or _is_number(right, (float,))))):
+            symbol = None
+        if symbol is None:
+            node.left, node.right = left, right
+            return node
+        return self._call(_BINOP, [_located(ast.Constant(symbol), node), left, right], node)
+
+    def visit_comprehension(self, node: ast.comprehension) -> ast.AST:
+        # Every step of every comprehension is counted, so nested loops cannot run unbounded.
+        self.generic_visit(node)
+        node.ifs.insert(0, self._call(_TICK, [], node.iter))
+        return node
+
+    def visit_Subscript(self, node: ast.Subscript) -> ast.AST:
+        if type(node.ctx) is not ast.Load:
+            # `[0 for s['x'] in ...]` would write into a scope or a namespace
+            raise ExpressionError("assigning to an item is not allowed in expressions",
+                                  node.col_offset)
+        self.generic_visit(node)
+        return node
+
+    def visit_Compare(self, node: ast.Compare) -> ast.AST:
+        # `x in big` and `a == b` of big containers walk them: the work is counted
+        _check_node(node)
+        left = self.visit(node.left)
+        comparators = [self.visit(c) for c in node.comparators]
+        for op in node.ops:
+            _check_node(op)
+        if all(_is_number(c) or (type(c) is ast.Constant and type(c.value) is str)
+               for c in comparators) and not any(type(op) in (ast.In, ast.NotIn) for op in node.ops):
+            node.left, node.comparators = left, comparators
+            return node   # against a constant: nothing to walk
+        names = [_located(ast.Constant(type(op).__name__), node) for op in node.ops]
+        ops = _located(ast.Tuple(elts=names, ctx=ast.Load()), node)
+        return self._call(_COMPARE, [ops, left, *comparators], node)
+
+    def visit_GeneratorExp(self, node: ast.GeneratorExp) -> ast.AST:
+        self.generic_visit(node)
+        cost = _located(ast.Constant(GENERATOR_COST), node)
+        # `_xk_tick(cost) and (genexp)`: tick returns True, so the value is the generator
+        return _located(ast.BoolOp(op=ast.And(), values=[self._call(_TICK, [cost], node), node]), node)
+
+    def visit_JoinedStr(self, node: ast.JoinedStr) -> ast.AST:
+        # f'{a}{b}': each field is formatted by the format helper and the pieces are joined one
+        # at a time with a size check, so no more than the limit is ever held
+        joined: ast.AST = _located(ast.Constant(""), node)
+        for value in node.values:
+            _check_node(value)
+            piece = self._formatted(value) if type(value) is ast.FormattedValue else value
+            joined = self._call(_JOIN, [joined, piece], node)
+        return joined
+
+    def _formatted(self, node: ast.FormattedValue) -> ast.AST:
+        # f"{x:{width}}": the spec (itself an f-string) is built first, so the width is checked
+        # before anything is allocated
+        value = self.visit(node.value)
+        spec = (self.visit(node.format_spec) if node.format_spec is not None
+                else _located(ast.Constant(""), node))
+        conversion = _located(ast.Constant(node.conversion), node)
+        return self._call(_FORMAT, [value, conversion, spec], node)
+
