@@ -16,7 +16,7 @@ KEYWORDS = frozenset((
 
 # The choke-point functions every guarded expression receives as positional arguments, in this
 # order (sandbox.Policy passes its functions in the same order): the general compiler names them
-# as the lambda's parameters, the arithmetic one takes them as one tuple (arithmetic.py).
+# as the lambda's parameters, the quick one takes them as one tuple (quick.py).
 HELPERS = ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format",
            "_xk_compare", "_xk_join")
 # every generator expression costs this much work when it is made (a chain of them is memory)

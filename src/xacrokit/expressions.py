@@ -1,17 +1,17 @@
 """The expression compiler: every `${}`, `$(eval)` and YAML unit expression goes through here.
 
-A lone name is looked up, not run; plain arithmetic goes through the quick compiler
-(arithmetic.py); everything else through the general one (rewrite.py: `ast` parsing, the node
-whitelist, the rewrite of attribute access, calls and unbounded operators into calls of the
-sandbox's choke-point functions), imported only when an expression needs it. Both give the same
-code for what they both accept.
+A lone name is looked up, not run; the usual expressions (arithmetic, comparisons, boolean
+operators, strings, calls and items) go through the quick compiler (quick.py); everything else
+through the general one (rewrite.py: `ast` parsing, the node whitelist, the rewrite of attribute
+access, calls and unbounded operators into calls of the sandbox's choke-point functions),
+imported only when an expression needs it. Both give the same code for what they both accept.
 """
 
 from __future__ import annotations
 
 import types
 
-from .arithmetic import compile_arithmetic
+from .quick import compile_quick
 from .compiled import GENERATOR_COST, HELPERS, KEYWORDS, Compiled, ExpressionError
 from .memo import memoised
 
@@ -27,7 +27,7 @@ def compile_expression(source: str) -> Compiled:
             and text not in KEYWORDS):
         # a lone name, the most common expression: nothing to check or rewrite
         return Compiled(text, None, False, name=text)
-    quick = compile_arithmetic(text)
+    quick = compile_quick(text)
     if quick is not None:
         return Compiled(text, quick[0], quick[1])
     from .rewrite import compile_checked

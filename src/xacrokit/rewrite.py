@@ -53,10 +53,14 @@ _HELPER_ARGUMENTS = _helper_arguments()
 def compile_checked(source: str, text: str) -> Compiled:
     """Parse, check and compile one expression (`text` is `source` stripped)."""
     body, rewriter = checked_tree(source, text)
-    if not rewriter.guarded:
-        return Compiled(text, compile(ast.Expression(body), "<expression>", "eval"), False)
-    wrapper = ast.Expression(_located(ast.Lambda(args=_HELPER_ARGUMENTS, body=body), body))
-    module = compile(wrapper, "<expression>", "eval")
+    try:
+        if not rewriter.guarded:
+            return Compiled(text, compile(ast.Expression(body), "<expression>", "eval"), False)
+        wrapper = ast.Expression(_located(ast.Lambda(args=_HELPER_ARGUMENTS, body=body), body))
+        module = compile(wrapper, "<expression>", "eval")
+    except SyntaxError as exc:
+        # what Python's parser lets through and its compiler refuses (`f(a=1, a=2)`)
+        raise ExpressionError(f"invalid syntax: {exc.msg}") from None
     lambda_code = next(c for c in module.co_consts if isinstance(c, types.CodeType))
     return Compiled(text, lambda_code, True, rewriter.stores)
 

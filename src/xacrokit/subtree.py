@@ -122,7 +122,7 @@ def _factory(source: str) -> Callable[[tuple], Callable[..., Element]]:
                                  "reraise": _reraise, "Exception": Exception, "str": str,
                                  "type": type, "len": len, "int": int, "__builtins__": {}}
     # exec of the source, not of compile()'s code: the first compile() sets up every AST node
-    # type, time a command whose expressions are plain arithmetic never spends otherwise
+    # type, time a command whose expressions are all quick ones (quick.py) never spends otherwise
     exec(source, namespace)   # noqa: S102 - our own code
     return namespace["_make"]
 

@@ -10,7 +10,7 @@ from typing import Any
 import pytest
 
 from xacrokit.expressions import HELPERS, Compiled, ExpressionError, is_constant, compile_expression
-from xacrokit.rewrite import ALLOWED_NODES
+from xacrokit.rewrite import ALLOWED_NODES, compile_checked
 
 
 class Recorder:
@@ -125,15 +125,16 @@ def test_a_lone_name_is_a_lookup_without_code() -> None:
 
 
 def test_plain_expression_is_not_guarded() -> None:
-    """Code with nothing to route is compiled as it is: no lambda, no helpers."""
-    compiled = compile_expression("a[0] - b / 2 < 3")
+    """Code with nothing to route is compiled as it is: no lambda, no helpers (the general
+    compiler's form; the quick one's is in test_quick)."""
+    compiled = compile_checked("a[0] - b / 2 < 3", "a[0] - b / 2 < 3")
     assert compiled.guarded is False and compiled.stores is False
     assert compiled.code.co_name == "<module>"
 
 
 def test_guarded_expression_is_a_lambda_of_the_helpers() -> None:
     """Guarded code is a lambda whose parameters are exactly the helpers, in order."""
-    compiled = compile_expression("a.b")
+    compiled = compile_checked("a.b", "a.b")
     assert compiled.guarded is True
     assert compiled.code.co_name == "<lambda>"
     assert compiled.code.co_argcount == len(HELPERS)
@@ -260,6 +261,13 @@ def test_refused_node_types(source: str, message: str, offset: int) -> None:
     err = refused(source)
     assert err.message == message
     assert err.offset == offset
+
+
+def test_a_repeated_keyword_argument_is_a_syntax_error() -> None:
+    """Python's parser lets `f(a=1, a=2)` through and its compiler refuses it: an invalid
+    expression like any other, not a crash."""
+    err = refused("dict(a=1, a=2)")
+    assert err.message == "invalid syntax: keyword argument repeated: a"
 
 
 def test_matrix_multiplication_is_refused() -> None:

@@ -1,0 +1,298 @@
+"""Unit tests for xacrokit.quick: the usual expressions compiled as the general compiler would."""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import subprocess
+import sys
+import types
+from typing import Any
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from xacrokit.compiled import HELPERS, Compiled, ExpressionError
+from xacrokit.expressions import compile_expression, is_constant
+from xacrokit.quick import MAX_LENGTH, compile_quick, quick_source
+from xacrokit.rewrite import checked_tree, compile_checked
+from xacrokit.sandbox import Limits, Policy, SandboxError
+
+
+def general_tree(text: str) -> tuple[str, bool]:
+    """The general compiler's rewritten tree (without positions) and whether it is guarded."""
+    body, rewriter = checked_tree(text, text)
+    return ast.dump(body), rewriter.guarded
+
+
+def quick_tree(text: str) -> tuple[str, bool]:
+    """The tree of the quick compiler's source, its helper tuple's items read as the helpers'
+    names."""
+    found = quick_source(text)
+    assert found is not None, text
+    source, guarded = found
+    for index, name in enumerate(HELPERS):
+        source = source.replace(f"_xk_[{index}]", name)
+    return ast.dump(ast.parse(source, mode="eval").body), guarded
+
+
+class Thing:
+    """An object with an attribute and a method, for the attribute and call helpers."""
+
+    size = 4
+
+    def twice(self, value: Any) -> Any:
+        return value * 2
+
+
+VALUES: dict[str, Any] = {"i": 3, "j": -2, "f": 0.5, "g": 2.0, "s": "ab", "l": [1], "b": True,
+                          "n": None, "z": 0, "big": 10 ** 12, "d": {"k": {"m": 1.5}, "s": "v"},
+                          "t": Thing(), "u": "x y"}
+
+
+def outcome(compiled: Compiled) -> tuple[str, str]:
+    """What evaluating gives in the sandbox: the value's repr, or the error's type and text."""
+    policy = Policy(Limits(max_string=1000, max_collection=1000))
+    scope: dict[str, Any] = {"__builtins__": {}, **VALUES}
+    try:
+        value = policy.evaluate(compiled, scope)
+    except (ArithmeticError, TypeError, NameError, LookupError, AttributeError,
+            SandboxError) as exc:
+        return type(exc).__name__, str(exc)
+    shown = repr(value)
+    # a bound method's repr has its object's address, which differs between evaluations
+    return "value", type(value).__name__ if " at 0x" in shown else shown
+
+
+def both(text: str) -> tuple[Compiled, Compiled]:
+    quick = compile_quick(text)
+    assert quick is not None, text
+    return Compiled(text, quick[0], quick[1]), compile_checked(text, text)
+
+
+ACCEPTED = [
+    # arithmetic
+    "1", "-0.00284", "a - b", "a + b", "a + 1", "1 + a", "a + 1.5", "a * b", "a * 2", "2 * a",
+    "a * 2.0", "2.5 * a", "2 * 3", "a / 2", "-a", "+a", "- - a", "-a * b", "a - -1", "a + -1",
+    "(1) + a", "(a + 1) * 2", "a * (2.0)", "1e-3 * x", "1E+3 + x", "2.e5", ".5 + x", "1. * x",
+    "00 + x", "0e0", "x1e - 3", "(729.0/25.0)*(22.0/16.0)", "-13/3 * 127.532/15.28",
+    "0.5*((reflect+1)*ual_ixx+(1-reflect)*uar_ixx)", "cal_caster_bl - M_PI / 4 + M_PI",
+    "a\t+\tb", "((((a))))", "a+b+c+d", "a*b*c/d-e",
+    # strings, comparisons, boolean operators, conditional expressions
+    "'x'", '"x"', "'a b' + s", "s + 'a'", "'' + s", "'a' * 2", "'a' * 2.0", "'it'",
+    "a == 'x'", "a != \"x y\"", "a == b", "a < 1", "1 < a", "a < b < 3", "a < 1 < b",
+    "a <= 2 >= b", "a > ('x')", "a in 'abc'", "a not in b", "'y' in a", "a == 1 and b",
+    "a and b and c", "a or b and c", "(a or b) and c", "not a", "not not a", "not a == b",
+    "a and not b or c", "a if b else c", "a if b else c if d else e", "(a if b else c) + 1",
+    "'' if p == '' else p + '_'", "x if 'y' in direction else 0",
+    # calls, items, attributes
+    "f()", "f(1)", "f(a, b)", "f(a,)", "f(g(1))", "radians(90)", "-radians(90)",
+    "radians(-185) * 2", "a.b", "a.b.c", "a.b(1)", "s.upper()", "p.rstrip('_link')",
+    "(a).b", "(1).real", "'a'.upper()", "1 .real", "d['k']", "d['k']['m']", "d[k][0]",
+    "d['k'] + 1", "l[0] * 2", "x.split(' ')[0]", "f(a)[0]", "(a + b)[0]", "(a)[0]",
+    "xacro.load_yaml('file.yaml')['key']", "f(a if b else c)", "f(a, b == 'x')",
+    "-a.b", "not f(x)", "a.b == 'c'", "f(a=1)", "f(1, b=2, c=d)", "f(a=1,)",
+    "dict(joint_1=0.0,joint_2=0.0)", "f(a=b == 1)",
+]
+
+
+@pytest.mark.parametrize("text", ACCEPTED)
+def test_the_same_tree_as_the_general_compiler(text: str) -> None:
+    """Parsed back, the quick compiler's source is the general compiler's rewritten tree, and it
+    guards exactly when that one does."""
+    assert quick_tree(text) == general_tree(text)
+
+
+@pytest.mark.parametrize("text, guarded", [
+    ("a + b", True), ("a + 1", False), ("1.0 + a", False), ("a + -1", True), ("a * b", True),
+    ("a * 2", True), ("a * 2.0", False), ("a - b", False), ("a / b", False), ("-a", False),
+    ("(a + 1) * 2", True), ("(a + 1) * 2.0", False), ("'a' + s", True), ("s + s", True),
+    ("a == 'x'", False), ("a == b", True), ("a < 1 < 2", False), ("a < 1 < b", True),
+    ("a in 'xy'", True), ("a not in b", True), ("a and not b", False), ("a if b else c", False),
+    ("f(1)", True), ("a.b", True), ("d['k']", False), ("d[k]", False),
+])
+def test_operations_are_guarded_by_the_general_rules(text: str, guarded: bool) -> None:
+    """`+` is safe with a number on one side, `*` with a float on one side (`-1` is a sign on a
+    number, not a number), a comparison with constants on the right (not `in`); calls and
+    attributes always go through the helpers. Guarded code takes the helpers, the rest nothing."""
+    code, is_guarded = compile_quick(text)
+    assert is_guarded is guarded
+    assert code.co_argcount == 0 and bool(code.co_flags & 0x04) is guarded   # CO_VARARGS
+    assert code.co_filename == "<expression>"
+
+
+@pytest.mark.parametrize("text", [
+    "a + b", "s + s", "s * i", "l * 2", "i * i * big", "a - 1", "s - 1", "i / z", "f / g",
+    "-s", "big * big", "b + b", "n + 1", "missing * 2", "1 / 0", "i + 1.5", "2 * 3", "-0.00284",
+    "l + l", "s * 1000", "s == 'ab'", "i < j < 4", "i < s", "s in u", "'x' in u", "i in l",
+    "i and s or n", "not z", "s if z else u", "d['k']['m'] * 2", "d['missing']", "l[5]",
+    "d.keys", "t.size + 1", "t.twice(s)", "t.twice(i) / 4", "t.missing", "t._hidden",
+    "u.split(' ')[1]", "i(1)", "s.upper()", "missing(1)", "t.twice(big) * big",
+    "t.twice(value=s)", "t.twice(other=1)", "u.split(sep=' ')",
+])
+def test_evaluates_as_the_general_compilers_code(text: str) -> None:
+    """Values and errors (type errors, division by zero, unknown names and keys, the sandbox's
+    limits and refusals) are the same whichever compiler made the code."""
+    if text == "t._hidden":   # refused by both compilers before it runs
+        assert compile_quick(text) is None
+        return
+    quick, general = both(text)
+    assert outcome(quick) == outcome(general)
+
+
+@pytest.mark.parametrize("text", ["-0.00284", "0.5*0.293", "1/0", "2*3", "x - 1", "-x", "1 + 2",
+                                  "'a'", "'a' == 'b'", "1 < 2 < 3", "not 1", "1 if 2 else 3",
+                                  "f(1)", "'a'.upper", "'x' in 'xy'"])
+def test_is_constant_agrees_with_the_general_compiler(text: str) -> None:
+    general = compile_checked(text, text)
+    code = general.code
+    expected = (not general.guarded and not code.co_names
+                and not any(type(c) is types.CodeType for c in code.co_consts))
+    assert is_constant(text) is expected
+
+
+# -- what it leaves to the general compiler --------------------------------------------------
+
+@pytest.mark.parametrize("text", [
+    "", "()", "a (b", "a ** b", "a // b", "a % b", "a @ b", "a << b", "a | b", "~a", "_x + 1",
+    "__import__", "a + _xk_", "a._b", "a.__class__", "True + 1", "None", "a is b", "a is not 1",
+    "x if y", "x if y else", "a == not b", "a not b", "-not a", "a = b", "a := 1", "a === b",
+    "a <> b", "a ! b", "007", "1_000", "0x1f", "1j", "1e", "1e-", "1.5.2", "2x", "1 .5",
+    "1.real", "1..real", "1if a else 2", "a b", "a +", "* a", "(a", "a)", "a\n+ b", "a\r+b",
+    "a\x0c+b", "é + 1", "'é'", "[a]", "a, b", "(a, b)", "{a}", "1e-3e", "-", "a ++", "a[1:2]",
+    "a[b, c]", "a[]", "f(,)", "f(a b)", "f(a=1, 2)", "f(a=)", "f(1=2)", "f(a.b=1)", "f(*a)", "f(**a)", "1[0]", "'ab'[0]",
+    "(1)[0]", "'a\\'b'", "'a\\n'", "'abc", "b'x'", "f'{a}'", "r'x'", "'a' 'b'", "'''a'''",
+    "lambda: 1", "[x for x in a]", "a.if", "a.", "a.1", "x" * (MAX_LENGTH + 1),
+])
+def test_anything_else_is_left_to_the_general_compiler(text: str) -> None:
+    assert quick_source(text) is None
+    assert compile_quick(text) is None
+
+
+def test_nesting_deeper_than_the_stack_allows_is_left_to_the_general_compiler() -> None:
+    """Deep nesting in a deep expansion: the quick parser's recursion fails, and the general
+    compiler (with its own message for nesting too deep) decides."""
+    text = "not (" * 30 + "a" + ")" * 30
+    assert quick_source(text) is not None
+    limit = sys.getrecursionlimit()
+    depth = len(inspect.stack(0))
+    sys.setrecursionlimit(depth + 40)
+    try:
+        assert quick_source(text) is None
+    finally:
+        sys.setrecursionlimit(limit)
+
+
+def test_refused_and_invalid_texts_keep_the_general_compilers_errors() -> None:
+    """The quick compiler never answers for a text the general one refuses: the error (and
+    its offset) is the general compiler's."""
+    cases = {"a + __b": "Use of invalid name(s): __b",
+             "s._x": "access to attribute '_x' is not allowed",
+             "1 +* 2": "invalid syntax", "007 + 1": "invalid syntax", "f(a b)": "invalid syntax",
+             "f(a=1, a=2)": "invalid syntax: keyword argument repeated"}
+    for text, message in cases.items():
+        with pytest.raises(ExpressionError) as info:
+            compile_expression(text)
+        assert info.value.message.startswith(message), text
+
+
+def test_no_compile_time_warnings() -> None:
+    """What Python would warn about when compiling (`1[0]`, `x is 1`) is never quick code:
+    such warnings would name our source instead of the general compiler's."""
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for text in ACCEPTED:
+            compile_quick(text)
+
+
+# -- random expressions and near misses --------------------------------------------------------
+
+NAMES = st.sampled_from(["a", "b", "x1", "M_PI", "reflect", "i", "f", "s", "l", "z", "missing",
+                         "d", "t", "u"])
+NUMBERS = st.sampled_from(["0", "1", "2", "10", "00", "0.5", "2.", ".25", "1e-3", "3E+2", "2.5e1"])
+STRINGS = st.sampled_from(["''", "'ab'", '"x y"', "'k'", "' '", '"it\'s"'])
+
+
+def _expressions(children: st.SearchStrategy[str]) -> st.SearchStrategy[str]:
+    spaced = st.sampled_from(["", " "])
+    binary = st.tuples(children, spaced, st.sampled_from("+-*/"), spaced, children).map("".join)
+    compare = st.tuples(children, st.sampled_from(["==", "!=", "<", "<=", ">", ">=", " in ",
+                                                   " not in "]), children).map(" ".join)
+    boolean = st.tuples(children, st.sampled_from(["and", "or"]), children).map(" ".join)
+    conditional = st.tuples(children, children, children).map("{0[0]} if {0[1]} else {0[2]}".format)
+    call = st.tuples(NAMES, st.lists(children, max_size=3)).map(lambda t: f"{t[0]}({', '.join(t[1])})")
+    item = st.tuples(NAMES, children).map("{0[0]}[{0[1]}]".format)
+    attribute = st.tuples(children, st.sampled_from(["real", "split", "size", "twice"])).map(
+        "({0[0]}).{0[1]}".format)
+    return binary | compare | boolean | conditional | call | item | attribute \
+        | children.map("({})".format) | children.map("-{}".format) | children.map("+{}".format) \
+        | children.map("not {}".format)
+
+
+EXPRESSIONS = st.recursive(NAMES | NUMBERS | STRINGS, _expressions, max_leaves=10)
+
+
+@settings(max_examples=400, deadline=None)
+@given(EXPRESSIONS)
+def test_random_expressions_compile_to_the_general_tree(text: str) -> None:
+    if len(text) > MAX_LENGTH:
+        assert quick_source(text) is None
+        return
+    try:
+        expected = general_tree(text)
+    except ExpressionError:   # `not -x` is fine, `- not x` is not: the general compiler says
+        assert quick_source(text) is None
+        return
+    if quick_source(text) is None:
+        # left to the general compiler only for what Python warns about (an item of a literal)
+        assert any(f"{q}[" in text for q in ("'", '"')) or any(c.isdigit() and text[k + 1:k + 2] == "["
+                                                               for k, c in enumerate(text)) \
+            or ")[" in text, text
+        return
+    assert quick_tree(text) == expected
+    quick, general = both(text)
+    assert outcome(quick) == outcome(general)
+
+
+@settings(max_examples=600, deadline=None)
+@given(st.text(alphabet="ab1_0.e+-*/() %'\"\t<=!>[],nota\\", max_size=16))
+def test_near_misses_are_accepted_only_as_the_general_compiler_reads_them(text: str) -> None:
+    """Random strings from the grammar's characters and a few others: whatever the quick
+    compiler accepts, the general one compiles to the same tree; whatever the general one
+    refuses, the quick one leaves to it."""
+    text = text.strip()
+    try:
+        expected = general_tree(text)
+    except ExpressionError:
+        assert quick_source(text) is None
+        return
+    if quick_source(text) is not None:
+        assert quick_tree(text) == expected
+
+
+def test_a_run_of_quick_expressions_does_not_set_up_the_ast(tmp_path: Any) -> None:
+    """A document whose expressions are all quick ones neither imports `_ast` nor calls
+    `compile()` (either sets up every AST node type: time a command pays once), even when a
+    macro body is used often enough to be compiled (subtree.py); one expression beyond them
+    does."""
+    calls = "".join(f'<xacro:m i="{i}"/>' for i in range(40))
+    plain = ('<r xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:property name="w" value="2"/>'
+             '<xacro:macro name="m" params="i"><l n="l${i}"><v x="${i * 0.5 + w}"/></l>'
+             '</xacro:macro>' + calls + '<a v="${w * 0.5 + 1}" u="${-w / 3}" t="${w + w}"/>'
+             '<xacro:if value="${w == 2 and not w &lt; 0}"><b r="${radians(90)}"/></xacro:if></r>')
+    other = plain.replace("${w + w}", "${w ** 2}")
+    # counts compile() calls other than an import's (a module compiled from its .py file)
+    script = ("import builtins, sys\ncalls = []\nplain_compile = builtins.compile\n"
+              "def counted(source, filename, *rest, **options):\n"
+              "    if not str(filename).endswith('.py'): calls.append(filename)\n"
+              "    return plain_compile(source, filename, *rest, **options)\n"
+              "builtins.compile = counted\n"
+              "from xacrokit import process_string\n"
+              "print(process_string(sys.argv[1]).count('<v '), '_ast' in sys.modules,"
+              " 'xacrokit.rewrite' in sys.modules, bool(calls))")
+    for document, loaded in ((plain, "False False False"), (other, "True True True")):
+        done = subprocess.run([sys.executable, "-c", script, document], capture_output=True,
+                              text=True, check=True)
+        assert done.stdout.split() == ["40", *loaded.split()]
