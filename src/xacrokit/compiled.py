@@ -5,6 +5,8 @@ from __future__ import annotations
 TYPE_CHECKING = False
 if TYPE_CHECKING:
     import types
+    from collections.abc import Callable
+    from typing import Any
 
 # Python's keywords (keyword.kwlist of 3.11; a test checks them against the running Python's):
 # importing `keyword` is a noticeable part of a command's start-up
@@ -16,7 +18,7 @@ KEYWORDS = frozenset((
 
 # The choke-point functions every guarded expression receives as positional arguments, in this
 # order (sandbox.Policy passes its functions in the same order): the general compiler names them
-# as the lambda's parameters, the quick one takes them as one tuple (quick.py).
+# as the lambda's parameters, the quick one's code and runners take them as one tuple (quick.py).
 HELPERS = ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format",
            "_xk_compare", "_xk_join")
 # every generator expression costs this much work when it is made (a chain of them is memory)
@@ -35,16 +37,37 @@ class ExpressionError(Exception):
         self.hint = hint
 
 
-class Compiled:
-    """A checked, compiled expression: plain code, or a lambda taking the choke-point functions."""
+# An expression the quick compiler read is run from its tree (quick.runner) this many times,
+# then compiled: Python's compiler costs as much as 30-50 evaluations, and most expressions of
+# a command's run are evaluated a few times only; a hot one gets Python's code.
+INTERPRETED_USES = 32
 
-    __slots__ = ("source", "code", "guarded", "stores", "name")
+
+class Compiled:
+    """A checked expression: plain code, a lambda taking the choke-point functions (`guarded`),
+    a lone name, or a tree run directly until it is used often (`run`, `make`)."""
+
+    __slots__ = ("source", "code", "guarded", "stores", "name", "run", "make", "uses")
 
     def __init__(self, source: str, code: types.CodeType | None, guarded: bool, stores: bool = False,
-                 name: str | None = None) -> None:
+                 name: str | None = None, run: Callable[[Any, tuple], Any] | None = None,
+                 make: Callable[[], types.CodeType | None] | None = None) -> None:
         self.source = source
         self.code = code
         self.guarded = guarded
         self.stores = stores   # uses `name := value`, which defines a property (as in xacro)
         # a lone name (the most common expression) is looked up, not run: no code object
         self.name = name
+        # without code yet: `run(scope, helpers)` does what the code would; `make()` makes the
+        # code (None if it cannot), once the expression has been run INTERPRETED_USES times
+        self.run = run
+        self.make = make
+        self.uses = 0
+
+    def materialize(self) -> types.CodeType | None:
+        """The code, made now if it is not yet (None for a lone name, or code Python refused)."""
+        make = self.make
+        if self.code is None and make is not None:
+            self.make = None
+            self.code = make()
+        return self.code

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import types
 
-from .quick import compile_quick
+from .quick import code_of, parse_quick, runner
 from .compiled import GENERATOR_COST, HELPERS, KEYWORDS, Compiled, ExpressionError
 from .memo import memoised
 
@@ -27,9 +27,10 @@ def compile_expression(source: str) -> Compiled:
             and text not in KEYWORDS):
         # a lone name, the most common expression: nothing to check or rewrite
         return Compiled(text, None, False, name=text)
-    quick = compile_quick(text)
-    if quick is not None:
-        return Compiled(text, quick[0], quick[1])
+    parsed = parse_quick(text)
+    if parsed is not None:
+        tree, guarded = parsed
+        return Compiled(text, None, guarded, run=runner(tree), make=lambda: code_of(tree, guarded))
     from .rewrite import compile_checked
     return compile_checked(source, text)
 
@@ -42,6 +43,6 @@ def is_constant(source: str) -> bool:
         compiled = compile_expression(source)
     except ExpressionError:
         return False
-    code = compiled.code
+    code = compiled.materialize()
     return (code is not None and not compiled.guarded and not code.co_names
             and not any(type(c) is types.CodeType for c in code.co_consts))

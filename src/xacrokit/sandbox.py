@@ -18,7 +18,7 @@ TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable, Iterable
 
-from .compiled import Compiled
+from .compiled import INTERPRETED_USES, Compiled
 from .memo import memoised
 
 SAFE_VALUE_TYPES: tuple[type, ...] = (str, int, float, bool, complex, list, tuple, dict, set,
@@ -134,11 +134,16 @@ class Policy:
         if not compiled.guarded:
             name = compiled.name
             if name is None:
-                return eval(compiled.code, scope)
+                code = compiled.code
+                if code is None:
+                    return self._run_tree(compiled, scope)
+                return eval(code, scope)
             try:   # what eval does for a lone name: the scope's lookup, then (empty) builtins
                 return scope[name]
             except KeyError:
                 raise undefined_name(name) from None
+        if compiled.code is None:
+            return self._run_tree(compiled, scope)
         helpers = self.helpers
         if compiled.stores:
             def store(name: str, value: Any) -> Any:
@@ -151,6 +156,17 @@ class Policy:
         result = types.FunctionType(compiled.code, scope)(*helpers)
         if type(result) is str and len(result) > self.limits.max_string:
             self._check_result(result)   # a last check of what the expression gives back
+        return result
+
+    def _run_tree(self, compiled: Compiled, scope: dict) -> Any:
+        """Run a quick expression from its tree, or compile it once it has been run often
+        (compiled.INTERPRETED_USES); the runner calls the same helpers its code would."""
+        compiled.uses += 1
+        if compiled.uses >= INTERPRETED_USES and compiled.materialize() is not None:
+            return self.evaluate(compiled, scope)
+        result = compiled.run(scope, self.helpers)
+        if compiled.guarded and type(result) is str and len(result) > self.limits.max_string:
+            self._check_result(result)   # as for guarded code
         return result
 
     def text(self, value: Any) -> str:

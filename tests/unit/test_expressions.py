@@ -67,16 +67,18 @@ class Recorder:
 
 
 def run(source: str, **names: Any) -> tuple[Any, Recorder]:
-    """Compile `source` and run it with `names` as globals and the recording helpers."""
+    """Compile `source` and run its code with `names` as globals and the recording helpers
+    (a quick expression's code is made at once: test_quick compares its runner with it)."""
     compiled = compile_expression(source)
     recorder = Recorder()
     scope: dict[str, Any] = {"__builtins__": {}, **names}
+    code = compiled.materialize()
     if compiled.name is not None:
         value = scope[compiled.name]
     elif compiled.guarded:
-        value = types.FunctionType(compiled.code, scope)(*recorder.helpers())
+        value = types.FunctionType(code, scope)(*recorder.helpers())
     else:
-        value = eval(compiled.code, scope)  # noqa: S307 - compiled by the sandbox compiler
+        value = eval(code, scope)  # noqa: S307 - compiled by the sandbox compiler
     return value, recorder
 
 

@@ -13,9 +13,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from xacrokit.compiled import HELPERS, Compiled, ExpressionError
+from xacrokit.compiled import HELPERS, INTERPRETED_USES, Compiled, ExpressionError
 from xacrokit.expressions import compile_expression, is_constant
-from xacrokit.quick import MAX_LENGTH, compile_quick, quick_source
+from xacrokit.quick import MAX_LENGTH, code_of, parse_quick, quick_source, runner
 from xacrokit.rewrite import checked_tree, compile_checked
 from xacrokit.sandbox import Limits, Policy, SandboxError
 
@@ -65,10 +65,32 @@ def outcome(compiled: Compiled) -> tuple[str, str]:
     return "value", type(value).__name__ if " at 0x" in shown else shown
 
 
+def compile_quick(text: str) -> tuple[types.CodeType | None, bool] | None:
+    """The quick compiler's code for `text` and whether it is guarded; None if not quick."""
+    parsed = parse_quick(text)
+    return None if parsed is None else (code_of(*parsed), parsed[1])
+
+
+def interpreted(text: str) -> Compiled:
+    """`text` as the quick compiler's tree, run without ever being compiled."""
+    parsed = parse_quick(text)
+    assert parsed is not None, text
+    return Compiled(text, None, parsed[1], run=runner(parsed[0]))
+
+
 def both(text: str) -> tuple[Compiled, Compiled]:
     quick = compile_quick(text)
     assert quick is not None, text
     return Compiled(text, quick[0], quick[1]), compile_checked(text, text)
+
+
+def same_outcomes(text: str) -> None:
+    """Run from the tree, run as the quick compiler's code, run as the general compiler's code:
+    the same value or the same error."""
+    quick, general = both(text)
+    expected = outcome(general)
+    assert outcome(quick) == expected, text
+    assert outcome(interpreted(text)) == expected, text
 
 
 ACCEPTED = [
@@ -137,8 +159,7 @@ def test_evaluates_as_the_general_compilers_code(text: str) -> None:
     if text == "t._hidden":   # refused by both compilers before it runs
         assert compile_quick(text) is None
         return
-    quick, general = both(text)
-    assert outcome(quick) == outcome(general)
+    same_outcomes(text)
 
 
 @pytest.mark.parametrize("text", ["-0.00284", "0.5*0.293", "1/0", "2*3", "x - 1", "-x", "1 + 2",
@@ -252,8 +273,7 @@ def test_random_expressions_compile_to_the_general_tree(text: str) -> None:
             or ")[" in text, text
         return
     assert quick_tree(text) == expected
-    quick, general = both(text)
-    assert outcome(quick) == outcome(general)
+    same_outcomes(text)
 
 
 @settings(max_examples=600, deadline=None)
@@ -270,6 +290,30 @@ def test_near_misses_are_accepted_only_as_the_general_compiler_reads_them(text: 
         return
     if quick_source(text) is not None:
         assert quick_tree(text) == expected
+
+
+@pytest.mark.parametrize("text", ACCEPTED)
+def test_listed_expressions_run_from_the_tree_as_their_code_does(text: str) -> None:
+    same_outcomes(text)
+
+
+def test_an_expression_is_run_from_its_tree_until_it_is_used_often() -> None:
+    """Compiling costs as much as dozens of evaluations: an expression gets code once it has
+    been run INTERPRETED_USES times, with the same value before and after."""
+    compiled = compile_expression("i * 0.25 + d['k']['m'] + s.count('a')")
+    assert compiled.code is None and compiled.run is not None
+    values = [outcome(compiled) for _ in range(INTERPRETED_USES + 2)]
+    assert compiled.code is not None and compiled.code.co_filename == "<expression>"
+    assert values == [("value", "3.25")] * len(values)
+
+
+def test_materialize_makes_the_code_at_once() -> None:
+    """What is_constant looks at (and what a hot expression gets): the code, made on demand."""
+    compiled = compile_expression("2.5 * 4.0 - 1")
+    assert compiled.code is None
+    code = compiled.materialize()
+    assert code is compiled.code and compiled.make is None
+    assert eval(code, {"__builtins__": {}}) == 9.0  # noqa: S307 - made by the quick compiler
 
 
 def test_a_run_of_quick_expressions_does_not_set_up_the_ast(tmp_path: Any) -> None:
