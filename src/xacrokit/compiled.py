@@ -37,9 +37,10 @@ class ExpressionError(Exception):
         self.hint = hint
 
 
-# An expression the quick compiler read is run from its tree (quick.runner) this many times,
-# then compiled: Python's compiler costs as much as 30-50 evaluations, and most expressions of
-# a command's run are evaluated a few times only; a hot one gets Python's code.
+# An expression the quick compiler read is run from its tree (quick.runner) until it is used
+# this many times in one run, or again in a later run of the process, and then compiled: Python's
+# compiler costs as much as 30-50 evaluations, most expressions of a command's single run are
+# evaluated once or twice, and a process that expands again wants Python's code from then on.
 INTERPRETED_USES = 32
 
 
@@ -47,7 +48,7 @@ class Compiled:
     """A checked expression: plain code, a lambda taking the choke-point functions (`guarded`),
     a lone name, or a tree run directly until it is used often (`run`, `make`)."""
 
-    __slots__ = ("source", "code", "guarded", "stores", "name", "run", "make", "uses")
+    __slots__ = ("source", "code", "guarded", "stores", "name", "run", "make", "uses", "first_run")
 
     def __init__(self, source: str, code: types.CodeType | None, guarded: bool, stores: bool = False,
                  name: str | None = None, run: Callable[[Any, tuple], Any] | None = None,
@@ -63,6 +64,7 @@ class Compiled:
         self.run = run
         self.make = make
         self.uses = 0
+        self.first_run: object = None   # the token of the run that ran it first (sandbox.Policy)
 
     def materialize(self) -> types.CodeType | None:
         """The code, made now if it is not yet (None for a lone name, or code Python refused)."""

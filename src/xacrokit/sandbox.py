@@ -116,6 +116,9 @@ class Policy:
         self.allowed_callables = callables or frozenset()
         self.work = 0
         self.depth = 0
+        # stands for this run in what outlives it (Compiled.first_run): a bare object, so a
+        # memoised expression keeps nothing of the run alive
+        self.run_token = object()
         self.formatter: Any = None   # made on first use (str.format is rare; `string` costs start-up)
         self.helpers = (self.getattr, self.call, self.binop, _no_store, self.tick, self.format,
                         self.compare, self.join)
@@ -159,10 +162,15 @@ class Policy:
         return result
 
     def _run_tree(self, compiled: Compiled, scope: dict) -> Any:
-        """Run a quick expression from its tree, or compile it once it has been run often
-        (compiled.INTERPRETED_USES); the runner calls the same helpers its code would."""
+        """Run a quick expression from its tree, or compile it once it is hot: used often in
+        this run, or met again in a later one (compiled.INTERPRETED_USES). The runner calls
+        the same helpers its code would."""
         compiled.uses += 1
-        if compiled.uses >= INTERPRETED_USES and compiled.materialize() is not None:
+        first_run = compiled.first_run
+        if first_run is None:
+            compiled.first_run = first_run = self.run_token
+        if (first_run is not self.run_token or compiled.uses >= INTERPRETED_USES) \
+                and compiled.materialize() is not None:
             return self.evaluate(compiled, scope)
         result = compiled.run(scope, self.helpers)
         if compiled.guarded and type(result) is str and len(result) > self.limits.max_string:

@@ -51,9 +51,10 @@ VALUES: dict[str, Any] = {"i": 3, "j": -2, "f": 0.5, "g": 2.0, "s": "ab", "l": [
                           "t": Thing(), "u": "x y"}
 
 
-def outcome(compiled: Compiled) -> tuple[str, str]:
-    """What evaluating gives in the sandbox: the value's repr, or the error's type and text."""
-    policy = Policy(Limits(max_string=1000, max_collection=1000))
+def outcome(compiled: Compiled, policy: Policy | None = None) -> tuple[str, str]:
+    """What evaluating gives in the sandbox (a new run's, unless `policy` is given): the value's
+    repr, or the error's type and text."""
+    policy = policy or Policy(Limits(max_string=1000, max_collection=1000))
     scope: dict[str, Any] = {"__builtins__": {}, **VALUES}
     try:
         value = policy.evaluate(compiled, scope)
@@ -298,13 +299,27 @@ def test_listed_expressions_run_from_the_tree_as_their_code_does(text: str) -> N
 
 
 def test_an_expression_is_run_from_its_tree_until_it_is_used_often() -> None:
-    """Compiling costs as much as dozens of evaluations: an expression gets code once it has
-    been run INTERPRETED_USES times, with the same value before and after."""
+    """Compiling costs as much as dozens of evaluations: in one run, an expression gets code
+    once it has been run INTERPRETED_USES times, with the same value before and after."""
     compiled = compile_expression("i * 0.25 + d['k']['m'] + s.count('a')")
     assert compiled.code is None and compiled.run is not None
-    values = [outcome(compiled) for _ in range(INTERPRETED_USES + 2)]
+    run = Policy()
+    values = [outcome(compiled, run) for _ in range(INTERPRETED_USES - 1)]
+    assert compiled.code is None
+    values += [outcome(compiled, run) for _ in range(2)]
     assert compiled.code is not None and compiled.code.co_filename == "<expression>"
     assert values == [("value", "3.25")] * len(values)
+
+
+def test_an_expression_met_again_in_a_later_run_is_compiled() -> None:
+    """A process that expands again (a launch file, the viewer, a loop over files) gets Python's
+    code for every expression it meets a second time, from its second run on."""
+    compiled = compile_expression("i * 0.5 - d['k']['m']")
+    first, second = Policy(), Policy()
+    assert outcome(compiled, first) == outcome(compiled, first) == ("value", "0.0")
+    assert compiled.code is None
+    assert outcome(compiled, second) == ("value", "0.0")
+    assert compiled.code is not None
 
 
 def test_materialize_makes_the_code_at_once() -> None:
