@@ -44,7 +44,8 @@ _CONSTANTS = (_INT, _FLOAT, _STR)
  _N_ITEM) = range(11)
 _WORD_OPERATORS = frozenset(("and", "or", "not", "if", "else", "in"))
 # `=` only names a call's keyword argument; the control characters stand for the two-character
-# operators while the code is split (a quick text has no control characters)
+# operators (and \x05, \x06 for an exponent's sign) while the code is split (a quick text has
+# no control characters of its own)
 _OPERATORS = frozenset(("+", "-", "*", "/", "(", ")", "[", "]", ",", "<", ">", "=", ".",
                         "==", "!=", "<=", ">="))
 _SPACED = str.maketrans({**{op: f" {op} " for op in "+-*/()[],<>="},
@@ -54,6 +55,7 @@ _COMPARISONS = {"==": "Eq", "!=": "NotEq", "<": "Lt", "<=": "LtE", ">": "Gt", ">
                 "in": "In", "not in": "NotIn"}
 _DIGITS = frozenset("0123456789")
 _NAME_START = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ")
+_NAME_CHARS = _NAME_START | _DIGITS | {"_"}
 # the operators of the levels above arithmetic: a text without them is parsed from its sums
 _LOGIC = frozenset(("and", "or", "not", "if", "else", "in", "==", "!=", "<", "<=", ">", ">="))
 # what Python's code does for each operator the runners apply themselves
@@ -164,18 +166,15 @@ def _code_tokens(code: str, tokens: list[tuple[str, int]]) -> None:
     if "=" in code:   # the two-character operators, kept whole through the split below
         code = code.replace("==", "\x01").replace("!=", "\x02").replace("<=", "\x03") \
                    .replace(">=", "\x04")
-    words = code.translate(_SPACED).split()
-    at = 0
-    while at < len(words):
-        word = words[at]
+    if "e+" in code or "e-" in code or "E+" in code or "E-" in code:
+        code = _protect_exponents(code)
+    for word in code.translate(_SPACED).split():
         first = word[0]
         if word in _OPERATORS:
             tokens.append((word, _OPERATOR))
         elif first in _DIGITS or (first == "." and word[1:2] in _DIGITS):
-            if word[-1] in "eE" and at + 2 < len(words) and words[at + 1] in ("+", "-") \
-                    and words[at + 2].isdigit():
-                word += words[at + 1] + words[at + 2]   # `1e-3` was split at its sign
-                at += 2
+            if "\x05" in word or "\x06" in word:
+                word = word.replace("\x05", "+").replace("\x06", "-")
             tokens.append((word, _number_kind(word)))
         elif first in _NAME_START and "." not in word and word.isidentifier() \
                 and word not in KEYWORDS:
@@ -187,7 +186,22 @@ def _code_tokens(code: str, tokens: list[tuple[str, int]]) -> None:
                     tokens.append((".", _OPERATOR))
                 if part:
                     tokens.append(_word(part))
-        at += 1
+
+
+def _protect_exponents(code: str) -> str:
+    """`code` with the sign of each exponent (`1e-3`, `2.5E+2`) replaced by a control character,
+    so the split keeps the literal whole; a sign after a name (`x1e-3`, `size-1`) or apart from
+    its `e` (`1e - 3`, which Python refuses) stays an operator."""
+    for mark, keeper in (("e-", "\x06"), ("e+", "\x05"), ("E-", "\x06"), ("E+", "\x05")):
+        at = code.find(mark)
+        while at >= 0:
+            start = at
+            while start > 0 and (code[start - 1] in _DIGITS or code[start - 1] == "."):
+                start -= 1
+            if start < at and (start == 0 or code[start - 1] not in _NAME_CHARS):
+                code = code[:at + 1] + keeper + code[at + 2:]
+            at = code.find(mark, at + 1)
+    return code
 
 
 def _word(part: str) -> tuple[str, int]:

@@ -46,6 +46,18 @@ class Thing:
         return value * 2
 
 
+def agrees_with_the_general_compiler(text: str) -> None:
+    """What the quick compiler accepts, the general one compiles to the same tree; what the
+    general one refuses, the quick one leaves to it (it may leave more)."""
+    try:
+        expected = general_tree(text)
+    except ExpressionError:
+        assert quick_source(text) is None, text
+        return
+    if quick_source(text) is not None:
+        assert quick_tree(text) == expected, text
+
+
 VALUES: dict[str, Any] = {"i": 3, "j": -2, "f": 0.5, "g": 2.0, "s": "ab", "l": [1], "b": True,
                           "n": None, "z": 0, "big": 10 ** 12, "d": {"k": {"m": 1.5}, "s": "v"},
                           "t": Thing(), "u": "x y"}
@@ -99,7 +111,8 @@ ACCEPTED = [
     "1", "-0.00284", "a - b", "a + b", "a + 1", "1 + a", "a + 1.5", "a * b", "a * 2", "2 * a",
     "a * 2.0", "2.5 * a", "2 * 3", "a / 2", "-a", "+a", "- - a", "-a * b", "a - -1", "a + -1",
     "(1) + a", "(a + 1) * 2", "a * (2.0)", "1e-3 * x", "1E+3 + x", "2.e5", ".5 + x", "1. * x",
-    "00 + x", "0e0", "x1e - 3", "(729.0/25.0)*(22.0/16.0)", "-13/3 * 127.532/15.28",
+    "00 + x", "0e0", "x1e - 3", "x1e-3", "size-1", "a-1e-3", "1e-3-1e+3", "(1.5E-2)",
+    "be-1", ".5e-1*x", "(729.0/25.0)*(22.0/16.0)", "-13/3 * 127.532/15.28",
     "0.5*((reflect+1)*ual_ixx+(1-reflect)*uar_ixx)", "cal_caster_bl - M_PI / 4 + M_PI",
     "a\t+\tb", "((((a))))", "a+b+c+d", "a*b*c/d-e",
     # strings, comparisons, boolean operators, conditional expressions
@@ -180,7 +193,8 @@ def test_is_constant_agrees_with_the_general_compiler(text: str) -> None:
     "", "()", "a (b", "a ** b", "a // b", "a % b", "a @ b", "a << b", "a | b", "~a", "_x + 1",
     "__import__", "a + _xk_", "a._b", "a.__class__", "True + 1", "None", "a is b", "a is not 1",
     "x if y", "x if y else", "a == not b", "a not b", "-not a", "a = b", "a := 1", "a === b",
-    "a <> b", "a ! b", "007", "1_000", "0x1f", "1j", "1e", "1e-", "1.5.2", "2x", "1 .5",
+    "a <> b", "a ! b", "007", "1_000", "0x1f", "1j", "1e", "1e-", "1e - 3", "1e -3", "1e- 3",
+    "1E + 2", "2 * 1e - 3", "1.5.2", "2x", "1 .5",
     "1.real", "1..real", "1if a else 2", "a b", "a +", "* a", "(a", "a)", "a\n+ b", "a\r+b",
     "a\x0c+b", "é + 1", "'é'", "[a]", "a, b", "(a, b)", "{a}", "1e-3e", "-", "a ++", "a[1:2]",
     "a[b, c]", "a[]", "f(,)", "f(a b)", "f(a=1, 2)", "f(a=)", "f(1=2)", "f(a.b=1)", "f(*a)", "f(**a)", "1[0]", "'ab'[0]",
@@ -284,13 +298,7 @@ def test_near_misses_are_accepted_only_as_the_general_compiler_reads_them(text: 
     compiler accepts, the general one compiles to the same tree; whatever the general one
     refuses, the quick one leaves to it."""
     text = text.strip()
-    try:
-        expected = general_tree(text)
-    except ExpressionError:
-        assert quick_source(text) is None
-        return
-    if quick_source(text) is not None:
-        assert quick_tree(text) == expected
+    agrees_with_the_general_compiler(text)
 
 
 @pytest.mark.parametrize("text", ACCEPTED)
@@ -329,6 +337,35 @@ def test_materialize_makes_the_code_at_once() -> None:
     code = compiled.materialize()
     assert code is compiled.code and compiled.make is None
     assert eval(code, {"__builtins__": {}}) == 9.0  # noqa: S307 - made by the quick compiler
+
+
+SOUP = st.lists(st.tuples(st.sampled_from(["1", "e", "1e", "2.", ".5", "E", "x", "x1e", "_", "-",
+                                             "+", "*", "/", ".", "(", ")", "[", "]", ",", "=",
+                                             "==", "<", ">", "!", "'a'", '"', "and", "not", "in",
+                                             "if", "else", "is", "None", "f", "0", "07"]),
+                           st.sampled_from(["", " "])), max_size=9)
+
+
+@settings(max_examples=1500, deadline=None)
+@given(SOUP)
+def test_token_soup_is_accepted_only_as_the_general_compiler_reads_it(soup: list) -> None:
+    """Pieces of the grammar glued with and without spaces (`1e - 3`, `x1e-3`, `a<==b`): what
+    the quick compiler accepts, the general one compiles to the same tree; what the general
+    one refuses, the quick one leaves to it."""
+    text = "".join(piece + space for piece, space in soup).strip()
+    agrees_with_the_general_compiler(text)
+
+
+@settings(max_examples=800, deadline=None)
+@given(EXPRESSIONS, st.lists(st.integers(0, MAX_LENGTH), min_size=1, max_size=3))
+def test_spaces_put_anywhere_are_read_as_python_reads_them(text: str, places: list[int]) -> None:
+    """Valid expressions with spaces put inside them (`1e-3` becomes `1e - 3` or `1e -3`, `<=`
+    becomes `< =`, `x1` becomes `x 1`): the quick compiler agrees with the general one."""
+    for place in sorted(places, reverse=True):
+        at = place % (len(text) + 1)
+        text = text[:at] + " " + text[at:]
+    text = text.strip()
+    agrees_with_the_general_compiler(text)
 
 
 def test_a_run_of_quick_expressions_does_not_set_up_the_ast(tmp_path: Any) -> None:
