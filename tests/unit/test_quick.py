@@ -7,6 +7,7 @@ import inspect
 import subprocess
 import sys
 import types
+import warnings
 from typing import Any
 
 import pytest
@@ -22,7 +23,10 @@ from xacrokit.sandbox import Limits, Policy, SandboxError
 
 def general_tree(text: str) -> tuple[str, bool]:
     """The general compiler's rewritten tree (without positions) and whether it is guarded."""
-    body, rewriter = checked_tree(text, text)
+    with warnings.catch_warnings():
+        # random texts such as `1if x else 2` make Python's parser warn; not what is tested
+        warnings.simplefilter("ignore", SyntaxWarning)
+        body, rewriter = checked_tree(text, text)
     return ast.dump(body), rewriter.guarded
 
 
@@ -236,7 +240,6 @@ def test_refused_and_invalid_texts_keep_the_general_compilers_errors() -> None:
 def test_no_compile_time_warnings() -> None:
     """What Python would warn about when compiling (`1[0]`, `x is 1`) is never quick code:
     such warnings would name our source instead of the general compiler's."""
-    import warnings
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         for text in ACCEPTED:
