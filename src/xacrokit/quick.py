@@ -48,8 +48,10 @@ _WORD_OPERATORS = frozenset(("and", "or", "not", "if", "else", "in"))
 # no control characters of its own)
 _OPERATORS = frozenset(("+", "-", "*", "/", "(", ")", "[", "]", ",", "<", ">", "=", ".",
                         "==", "!=", "<=", ">="))
-_SPACED = str.maketrans({**{op: f" {op} " for op in "+-*/()[],<>="},
-                         "\x01": " == ", "\x02": " != ", "\x03": " <= ", "\x04": " >= "})
+# (what, spaced): str.replace of each present one is ~3x quicker than str.translate, whose
+# table maps to longer strings and so takes its slow path
+_SPACING = (*((op, f" {op} ") for op in "+-*/()[],<>="),
+            ("\x01", " == "), ("\x02", " != "), ("\x03", " <= "), ("\x04", " >= "))
 # comparison operators and the names of their AST nodes (what the compare helper receives)
 _COMPARISONS = {"==": "Eq", "!=": "NotEq", "<": "Lt", "<=": "LtE", ">": "Gt", ">=": "GtE",
                 "in": "In", "not in": "NotIn"}
@@ -144,7 +146,8 @@ def source_of(node: Node) -> str:
 
 def _tokens(text: str) -> list[tuple[str, int]]:
     """The tokens of `text` with their kinds; _NotQuick at anything else. Strings are cut out
-    first (they may hold anything); the code between them is split with str methods, in C."""
+    first (they may hold anything); the code between them is spaced and split with str
+    methods, in C."""
     tokens: list[tuple[str, int]] = []
     start = 0
     while True:
@@ -168,7 +171,10 @@ def _code_tokens(code: str, tokens: list[tuple[str, int]]) -> None:
                    .replace(">=", "\x04")
     if "e+" in code or "e-" in code or "E+" in code or "E-" in code:
         code = _protect_exponents(code)
-    for word in code.translate(_SPACED).split():
+    for op, spaced in _SPACING:
+        if op in code:
+            code = code.replace(op, spaced)
+    for word in code.split():
         first = word[0]
         if word in _OPERATORS:
             tokens.append((word, _OPERATOR))
