@@ -24,8 +24,10 @@ from xacrokit.sandbox import Limits, Policy, SandboxError
 def general_tree(text: str) -> tuple[str, bool]:
     """The general compiler's rewritten tree (without positions) and whether it is guarded."""
     with warnings.catch_warnings():
-        # random texts such as `1if x else 2` make Python's parser warn; not what is tested
+        # random texts such as `1if x else 2` or `'\_'` make Python's parser warn; not what
+        # is tested
         warnings.simplefilter("ignore", SyntaxWarning)
+        warnings.simplefilter("ignore", DeprecationWarning)
         body, rewriter = checked_tree(text, text)
     return ast.dump(body), rewriter.guarded
 
