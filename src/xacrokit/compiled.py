@@ -21,8 +21,6 @@ KEYWORDS = frozenset((
 # as the lambda's parameters, the quick one's code and runners take them as one tuple (quick.py).
 HELPERS = ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format",
            "_xk_compare", "_xk_join")
-# every generator expression costs this much work when it is made (a chain of them is memory)
-GENERATOR_COST = 100
 
 
 class ExpressionError(Exception):
@@ -60,7 +58,7 @@ class Compiled:
         # a lone name (the most common expression) is looked up, not run: no code object
         self.name = name
         # without code yet: `run(scope, helpers)` does what the code would; `make()` makes the
-        # code (None if it cannot), once the expression has been run INTERPRETED_USES times
+        # code (None if it cannot) once the expression is hot (see INTERPRETED_USES)
         self.run = run
         self.make = make
         self.uses = 0

@@ -12,11 +12,10 @@ from __future__ import annotations
 import types
 
 from .quick import code_of, parse_quick, runner
-from .compiled import GENERATOR_COST, HELPERS, KEYWORDS, Compiled, ExpressionError
+from .compiled import HELPERS, KEYWORDS, Compiled, ExpressionError
 from .memo import memoised
 
-__all__ = ["GENERATOR_COST", "HELPERS", "KEYWORDS", "Compiled", "ExpressionError",
-           "compile_expression", "is_constant"]
+__all__ = ["HELPERS", "KEYWORDS", "Compiled", "ExpressionError", "compile_expression", "is_constant"]
 
 
 @memoised(32768, second_use=True)

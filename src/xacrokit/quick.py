@@ -38,7 +38,6 @@ _ATTR_AT, _CALL_AT, _BINOP_AT, _COMPARE_AT = (HELPERS.index(name) for name in
 # what a token is; a constant token's kind is also its node's (the guard rules look at them)
 _INT, _FLOAT, _STR, _NAME, _OPERATOR, _END = range(6)
 _NUMBERS = (_INT, _FLOAT)
-_CONSTANTS = (_INT, _FLOAT, _STR)
 # the tree's nodes: (tag, ...) tuples, see _Parser
 (_N_NAME, _N_CONST, _N_UNARY, _N_NOT, _N_BINOP, _N_BOOL, _N_COMPARE, _N_IF, _N_CALL, _N_ATTR,
  _N_ITEM) = range(11)

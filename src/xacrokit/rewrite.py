@@ -15,7 +15,7 @@ from __future__ import annotations
 import _ast as ast
 import types
 
-from .compiled import GENERATOR_COST, HELPERS, Compiled, ExpressionError
+from .compiled import HELPERS, Compiled, ExpressionError
 
 TYPE_CHECKING = False
 if TYPE_CHECKING:
@@ -33,6 +33,8 @@ ALLOWED_NODES: frozenset[type] = frozenset({
 })
 
 _ATTR, _CALL, _BINOP, _STORE, _TICK, _FORMAT, _COMPARE, _JOIN = HELPERS
+# every generator expression costs this much work when it is made (a chain of them is memory)
+GENERATOR_COST = 100
 _GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<", ast.Add: "+", ast.Mod: "%"}
 
 
