@@ -127,7 +127,9 @@ def source_of(node: Node) -> str:
         _, ops, left, comparators, guarded = node
         if guarded:
             names = "(" + "".join(f"'{_COMPARISONS[op]}', " for op in ops) + ")"
-            values = ", ".join(map(source_of, comparators))
+            # rewrite's visit_Compare: the comparators after the first as lambdas
+            values = ", ".join([source_of(comparators[0])]
+                               + [f"lambda: {source_of(c)}" for c in comparators[1:]])
             return f"_xk_[{_COMPARE_AT}]({names}, {source_of(left)}, {values})"
         chain = "".join(f" {op} {source_of(c)}" for op, c in zip(ops, comparators))
         return f"({source_of(left)}{chain})"
@@ -495,8 +497,15 @@ def _compare_runner(tree: Node) -> Runner:
     comparators = [runner(node) for node in comparator_nodes]
     if guarded:
         names, at = tuple(_COMPARISONS[op] for op in ops), _COMPARE_AT
-        return lambda scope, helpers: helpers[at](names, left(scope, helpers),
-                                                  *[c(scope, helpers) for c in comparators])
+        first, later = comparators[0], comparators[1:]
+        if not later:
+            return lambda scope, helpers: helpers[at](names, left(scope, helpers), first(scope, helpers))
+
+        def run_chain(scope: Any, helpers: tuple) -> Any:
+            # the comparators after the first are evaluated only if the chain gets that far
+            return helpers[at](names, left(scope, helpers), first(scope, helpers),
+                               *[_deferred(c, scope, helpers) for c in later])
+        return run_chain
     pairs = list(zip([_COMPARE[op] for op in ops], comparators))
 
     def run(scope: Any, helpers: tuple) -> Any:
@@ -510,6 +519,11 @@ def _compare_runner(tree: Node) -> Runner:
             value = right
         return result
     return run
+
+
+def _deferred(run: Runner, scope: Any, helpers: tuple) -> Callable[[], Any]:
+    """`run` on `scope`, when called (a later comparator of a guarded chain)."""
+    return lambda: run(scope, helpers)
 
 
 def _call_runner(tree: Node) -> Runner:

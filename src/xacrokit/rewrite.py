@@ -50,6 +50,7 @@ def _helper_arguments() -> ast.arguments:
 
 
 _HELPER_ARGUMENTS = _helper_arguments()
+_NO_ARGUMENTS = ast.arguments(posonlyargs=[], args=[], kwonlyargs=[], kw_defaults=[], defaults=[])
 
 
 def compile_checked(source: str, text: str) -> Compiled:
@@ -245,7 +246,11 @@ class _Rewriter:
             return node   # against a constant: nothing to walk
         names = [_located(ast.Constant(type(op).__name__), node) for op in node.ops]
         ops = _located(ast.Tuple(elts=names, ctx=ast.Load()), node)
-        return self._call(_COMPARE, [ops, left, *comparators], node)
+        # a chain stops at its first false comparison, as in Python: what comes after the
+        # first comparator is handed over unevaluated (a lambda each), so it is never
+        # evaluated after a false comparison (no error, no side effect of it)
+        later = [_located(ast.Lambda(args=_NO_ARGUMENTS, body=c), c) for c in comparators[1:]]
+        return self._call(_COMPARE, [ops, left, comparators[0], *later], node)
 
     def visit_GeneratorExp(self, node: ast.GeneratorExp) -> ast.AST:
         self.generic_visit(node)

@@ -250,14 +250,19 @@ class Policy:
         self.charge(units)
         return True
 
-    def compare(self, ops: tuple[str, ...], *values: Any) -> bool:
-        """A comparison chain, with the walking of big containers counted as work."""
-        left = values[0]
-        for name, right in zip(ops, values[1:]):
+    def compare(self, ops: tuple[str, ...], left: Any, right: Any, *later: Callable[[], Any]) -> bool:
+        """A comparison chain, with the walking of big containers counted as work. The
+        comparators after the first come as functions that evaluate them: like Python's, the
+        chain stops at its first false comparison, and what follows is never evaluated."""
+        name = ops[0]
+        self.charge(1 + _walk_cost(left, right, name))
+        if not _COMPARE_OPS[name](left, right):
+            return False
+        for name, comparator in zip(ops[1:], later):
+            left, right = right, comparator()
             self.charge(1 + _walk_cost(left, right, name))
             if not _COMPARE_OPS[name](left, right):
                 return False
-            left = right
         return True
 
     def join(self, left: str, right: str) -> str:

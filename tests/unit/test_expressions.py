@@ -43,13 +43,20 @@ class Recorder:
         self.log.append(("tick",) if units == 1 else ("tick", units))
         return True
 
-    def compare(self, ops: tuple[str, ...], *values: Any) -> bool:
+    def compare(self, ops: tuple[str, ...], left: Any, right: Any, *later: Any) -> bool:
+        # the comparators after the first come unevaluated (functions), as the policy's
         self.log.append(("compare", ops))
         table = {"Eq": lambda a, b: a == b, "NotEq": lambda a, b: a != b, "Lt": lambda a, b: a < b,
                  "LtE": lambda a, b: a <= b, "Gt": lambda a, b: a > b, "GtE": lambda a, b: a >= b,
                  "Is": lambda a, b: a is b, "IsNot": lambda a, b: a is not b,
                  "In": lambda a, b: a in b, "NotIn": lambda a, b: a not in b}
-        return all(table[op](a, b) for op, a, b in zip(ops, values, values[1:]))
+        if not table[ops[0]](left, right):
+            return False
+        for op, comparator in zip(ops[1:], later):
+            left, right = right, comparator()
+            if not table[op](left, right):
+                return False
+        return True
 
     def join(self, left: str, right: str) -> str:
         self.log.append(("join",))

@@ -172,6 +172,9 @@ def test_operations_are_guarded_by_the_general_rules(text: str, guarded: bool) -
     "d.keys", "t.size + 1", "t.twice(s)", "t.twice(i) / 4", "t.missing", "t._hidden",
     "u.split(' ')[1]", "i(1)", "s.upper()", "missing(1)", "t.twice(big) * big",
     "t.twice(value=s)", "t.twice(other=1)", "u.split(sep=' ')",
+    # a chain stops at its first false comparison: what follows is not evaluated
+    "i < j < missing", "j < i < missing", "s in u in missing", "l == l != d['missing']",
+    "i > j > t.missing", "i > j < t.twice(missing)", "z < i < i < missing",
 ])
 def test_evaluates_as_the_general_compilers_code(text: str) -> None:
     """Values and errors (type errors, division by zero, unknown names and keys, the sandbox's

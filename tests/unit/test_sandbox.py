@@ -293,3 +293,39 @@ def test_a_plain_call_still_needs_to_be_allowed() -> None:
     policy = Policy(Limits(), (), frozenset())
     with pytest.raises(SandboxError, match="calling 'abs' is not allowed"):
         policy.call(abs, -1)
+
+
+# -- comparison chains ----------------------------------------------------------------------
+
+@pytest.mark.parametrize("expression, expected", [
+    ("1 < 0 < missing", "False"),                      # the quick compiler's tree, then its code
+    ("1 < 0 < missing.attr", "False"),
+    ("[1] == [2] == missing", "False"),
+    ("'a' in 'b' in missing", "False"),
+    ("[x for x in [1, 2] if 1 < x < 0 < missing]", "[]"),   # the general compiler's code
+    ("(lambda: 1 < 0 < missing)()", "False"),
+])
+def test_a_comparison_chain_stops_at_its_first_false_comparison(expression: str, expected: str) -> None:
+    """As in Python (and xacro 2.1.1): what follows a false comparison is never evaluated."""
+    assert value(expression) == expected
+
+
+@pytest.mark.parametrize("expression", ["0 < 1 < missing", "[x for x in [1] if 0 < x < missing]"])
+def test_a_comparison_chain_goes_on_while_it_holds(expression: str) -> None:
+    assert "name 'missing' is not defined" in refused(expression)
+
+
+def test_a_comparison_chain_has_no_side_effect_past_a_false_comparison() -> None:
+    doc = DOC.format('<xacro:property name="l" value="${[1]}"/>',
+                     "${1 &lt; 0 &lt; (l.append(5) or 9)}${l}${0 &lt; 1 &lt; (l.append(6) or 9)}${l}")
+    assert '<a v="False[1]True[1, 6]"/>' in process_string(doc)
+
+
+def test_each_comparison_of_a_chain_is_charged() -> None:
+    """The comparators after the first are walked (and counted) only when they are reached."""
+    policy = Policy(Limits(max_work=10_000))
+    big = list(range(5_000))
+    assert policy.compare(("Lt", "In"), 1, 0, lambda: 1 / 0) is False   # never reached
+    assert policy.compare(("Lt", "In"), 0, 1, lambda: big) is True
+    with pytest.raises(SandboxError, match="steps of work"):
+        policy.compare(("Lt", "In", "In"), 0, 1, lambda: big, lambda: [big] * 2)
