@@ -68,9 +68,10 @@ def wrap(item: Any) -> Any:
 def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
     """A SafeLoader subclass with the unit tags; `evaluate_unit` computes a tag's expression.
 
-    libyaml's parser (CSafeLoader) is used where PyYAML has it: the same safe constructors and
-    resolver (so the same values), read several times faster than the pure-Python parser. Its
-    `pure` twin re-reads a file that fails, so errors keep the reference's wording.
+    PyYAML's pure-Python SafeLoader, as xacro 2.1.1's `yaml.safe_load`, never libyaml's
+    CSafeLoader (faster, but it reads some texts otherwise: a tab as a separator, a `|#` block
+    header, a BOM inside the text, an empty `!` tag). Robot configuration files seldom get
+    here: plain block YAML is read by yamlplain.
     """
     import yaml   # imported on first use: most documents load no YAML
 
@@ -85,12 +86,7 @@ def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
             loader.add_constructor(tag, unit_constructor(factor))
         return loader
 
-    pure = with_units(yaml.SafeLoader)
-    if not getattr(yaml, "__with_libyaml__", False):
-        return pure
-    fast = with_units(yaml.CSafeLoader)
-    fast.pure = pure
-    return fast
+    return with_units(yaml.SafeLoader)
 
 
 # Plain documents already read, by text, with their size: a memo of a pure function (like the
@@ -170,13 +166,7 @@ def _copied(item: Any, copies: dict[int, Any] | None = None) -> Any:
 
 def _load_with_pyyaml(text: str, loader: type) -> Any:
     import yaml
-    try:
-        return yaml.load(text, Loader=loader)
-    except yaml.YAMLError:
-        pure = getattr(loader, "pure", None)
-        if pure is None:
-            raise
-        return yaml.load(text, Loader=pure)   # fails too, with the reference's message
+    return yaml.load(text, Loader=loader)
 
 
 def is_yaml_error(exc: BaseException) -> bool:

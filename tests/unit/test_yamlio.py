@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from typing import Any, Callable
 
 import pytest
@@ -265,29 +266,31 @@ def test_load_accepts_data_within_limit(loader: type) -> None:
     assert len(data.c) == 10 and data.c[9][9][9] == 10
 
 
-# -- the libyaml fast path -------------------------------------------------------------------
+# -- PyYAML's pure-Python loader, never libyaml's --------------------------------------------------
 
-def test_fast_loader_reads_the_same_values_as_the_pure_one() -> None:
+@pytest.mark.parametrize("text, expected", [
+    ("a:\n\ufeffb: 1\n", {"a": None, "\ufeffb": 1}),   # libyaml: a BOM starts a document
+    ("a: !\n", {"a": None}),                              # libyaml: ''
+])
+def test_texts_libyaml_reads_otherwise_are_read_as_safe_load_reads_them(text: str, expected: Any) -> None:
+    assert load(text, make_loader(float), 1000) == expected
+
+
+@pytest.mark.parametrize("text, message", [
+    ("a:\t1\n", "found character '\\t' that cannot start any token"),   # libyaml: a separator
+    ("a: |#\n", "expected chomping or indentation indicators"),          # libyaml: ''
+])
+def test_texts_libyaml_accepts_fail_as_safe_load_fails(text: str, message: str) -> None:
     import yaml
-    text = ("a: 1\nb: [1.5, 'x', true, null, 2e3, 0x1F, 1_000]\nc: {d: !degrees 90, e: !radians 1}\n"
-            "f: &anchor {g: 2}\nh: *anchor\ni: 2001-12-14\nj: ~\nk: 'single' \nl: \"esc\\t\"\n")
-    fast = make_loader(float)
-    if not getattr(yaml, "__with_libyaml__", False):
-        pytest.skip("PyYAML without libyaml")
-    assert issubclass(fast, yaml.CSafeLoader)
-    assert load(text, fast, 1000) == load(text, fast.pure, 1000)
+    with pytest.raises(yaml.YAMLError, match=re.escape(message)):
+        load(text, make_loader(float), 1000)
 
 
-def test_a_malformed_file_fails_with_the_pure_loaders_message() -> None:
+def test_the_loader_is_pyyamls_pure_safe_loader() -> None:
     import yaml
-    fast = make_loader(float)
-    text = "a:\n  y: [0.1, 0.3\n  z: 0.1\n"
-    with pytest.raises(yaml.YAMLError) as fast_error:
-        load(text, fast, 1000)
-    with pytest.raises(yaml.YAMLError) as pure_error:
-        load(text, getattr(fast, "pure", fast), 1000)
-    assert str(fast_error.value) == str(pure_error.value)
-    assert "expected ',' or ']'" in str(fast_error.value)
+    loader = make_loader(float)
+    assert issubclass(loader, yaml.SafeLoader)
+    assert not any(base.__name__.startswith("CSafe") for base in loader.__mro__)
 
 
 # -- plain documents read once ----------------------------------------------------------------------
