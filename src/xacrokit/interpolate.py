@@ -34,6 +34,7 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     quick_types, quick_int = policy.quick_text_types, policy.quick_int
     pieces = []
     size = 0
+    late: list[int] | None = None   # the pieces written once every part is evaluated
     for part in plan:
         if type(part) is not str:
             compiled, token = part
@@ -50,9 +51,19 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
                 if kind in quick_types or (kind is int and -quick_int < part < quick_int):
                     part = str(part)
                 else:
-                    part = ctx.text(part)
+                    # xacro writes the values when every part is evaluated: a later part
+                    # may still change this list or dict (`${l}${l.append(1) or ''}`)
+                    if late is None:
+                        late = []
+                    late.append(len(pieces))
+                    pieces.append(part)
+                    continue
         size += len(part)
         pieces.append(part)
+    if late is not None:
+        for index in late:
+            text = pieces[index] = ctx.text(pieces[index])
+            size += len(text)
     if size > policy.limits.max_string:
         return _joined(pieces, ctx)   # refused there
     return "".join(pieces)
@@ -120,7 +131,9 @@ def _eval_tokens(text: str, scope: Any, ctx: Any) -> Any:
         raise err
     if len(tokens) == 1:
         return _eval_token(tokens[0], scope, ctx)
-    return _joined([ctx.text(_eval_token(t, scope, ctx)) for t in tokens], ctx)
+    # every part is evaluated before any is written, as xacro does (see eval_text)
+    values = [_eval_token(t, scope, ctx) for t in tokens]
+    return _joined([ctx.text(value) for value in values], ctx)
 
 
 def _eval_token(token: Token, scope: Any, ctx: Any) -> Any:

@@ -78,6 +78,7 @@ def _flat_estimate(value: Any) -> int | None:
 
 
 _PLAIN_NUMBERS = {int, float, bool}
+_LEAVE = object()   # Policy.text_estimate: the end of a container's items
 
 
 def _made_by_sandbox(func: Any) -> bool:
@@ -215,13 +216,22 @@ class Policy:
             return flat
         limit = self.limits.max_string
         total = 0
-        stack = [(value, 1)]
+        # depth first, as repr writes it: a container met again inside itself (a list that
+        # holds itself) is written as repr does, `[...]`, not walked again; `_LEAVE` marks
+        # where a container's items end, so only the path down to an item counts
+        path: set[int] = set()
+        stack: list[tuple[Any, int]] = [(value, 1)]
         while stack:
             item, depth = stack.pop()
             kind = type(item)
-            if isinstance(item, _TEXTS):
+            if item is _LEAVE:
+                path.discard(depth)
+            elif isinstance(item, _TEXTS):
                 total += len(item) + 2
             elif isinstance(item, _CONTAINERS):
+                if id(item) in path:
+                    total += 5
+                    continue
                 if depth > MAX_TEXT_NESTING:
                     raise SandboxError(f"str() of containers nested more than {MAX_TEXT_NESTING} "
                                        "deep is not allowed")
@@ -229,6 +239,8 @@ class Policy:
                 if total > limit:
                     break
                 items = list(dict.items(item)) if isinstance(item, dict) else list(item)
+                path.add(id(item))
+                stack.append((_LEAVE, id(item)))
                 stack.extend((child, depth + 1) for child in items)
             elif kind is int:
                 total += item.bit_length() // 3 + 1

@@ -74,6 +74,20 @@ def test_mixed_text_is_a_string(text: str, expected: str, scope: Scope, ctx: Con
     assert value == expected and type(value) is str
 
 
+@pytest.mark.parametrize("text, expected", [
+    ("${items}${items.append(1) or ''}", "[0, 1]"),                 # planned (quick path)
+    ("${items} ${items.pop() or 'x'}${items}", "[] x[]"),
+    ("${items}$(arg a)${items.append(2) or 3}", "[0, 2]13"),        # token by token ($())
+    ("${table}${table.update(k=1) or ''}", "{'k': 1}"),
+])
+def test_every_part_is_evaluated_before_any_is_written(text: str, expected: str, scope: Scope,
+                                                        ctx: Context) -> None:
+    """As xacro joins the parts: a later part that changes an earlier part's list shows there."""
+    scope.define("items", [0], lazy=False)
+    scope.define("table", {}, lazy=False)
+    assert eval_text(text, scope, ctx) == expected
+
+
 def test_text_without_dollar_is_returned_as_is(scope: Scope, ctx: Context) -> None:
     text = "plain {text} (here)"
     assert eval_text(text, scope, ctx) is text

@@ -318,7 +318,8 @@ def test_a_comparison_chain_goes_on_while_it_holds(expression: str) -> None:
 def test_a_comparison_chain_has_no_side_effect_past_a_false_comparison() -> None:
     doc = DOC.format('<xacro:property name="l" value="${[1]}"/>',
                      "${1 &lt; 0 &lt; (l.append(5) or 9)}${l}${0 &lt; 1 &lt; (l.append(6) or 9)}${l}")
-    assert '<a v="False[1]True[1, 6]"/>' in process_string(doc)
+    # (the parts are written once all are evaluated, as xacro joins them: [1, 6] twice)
+    assert '<a v="False[1, 6]True[1, 6]"/>' in process_string(doc)
 
 
 def test_each_comparison_of_a_chain_is_charged() -> None:
@@ -329,3 +330,31 @@ def test_each_comparison_of_a_chain_is_charged() -> None:
     assert policy.compare(("Lt", "In"), 0, 1, lambda: big) is True
     with pytest.raises(SandboxError, match="steps of work"):
         policy.compare(("Lt", "In", "In"), 0, 1, lambda: big, lambda: [big] * 2)
+
+
+# -- containers that hold themselves -----------------------------------------------------------
+
+@pytest.mark.parametrize("setup, expected", [
+    ("${l.append(l) or l}", "[1, [...]]"),
+    ("${l.append((l, [l, dict(k=l)])) or l}", "[1, ([...], [[...], {'k': [...]}])]"),
+    ("${l.append(l) or [l, l]}", "[[1, [...]], [1, [...]]]"),   # shared, not nested: written twice
+])
+def test_a_container_that_holds_itself_is_written_as_python_writes_it(setup: str, expected: str) -> None:
+    doc = DOC.format('<xacro:property name="l" value="${[1]}"/>', setup)
+    assert f'<a v="{expected}"/>' in process_string(doc)
+
+
+def test_a_dict_that_holds_itself_is_written_as_python_writes_it() -> None:
+    assert value("(lambda d: d.update(b=d) or d)(dict(a=1))") == "{'a': 1, 'b': {...}}"
+
+
+def test_deep_nesting_is_still_refused_when_it_is_not_a_cycle() -> None:
+    policy = Policy(Limits())
+    deep: list = []
+    for _ in range(2000):
+        deep = [deep]
+    with pytest.raises(SandboxError, match="nested more than"):
+        policy.text(deep)
+    loop: list = [1]
+    loop.append(loop)
+    assert policy.text(loop) == "[1, [...]]"
