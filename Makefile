@@ -57,9 +57,10 @@ bench: test-deps reference
 	$(BIN)/python -m compileall -q src
 	$(BIN)/python bench/run.py
 
-# A longer fuzzing run than the bounded one in `make test`.
+# A longer fuzzing run than the bounded one in `make test` (robustness, and the generated
+# documents compared with the reference).
 fuzz: test-deps
-	XACROKIT_FUZZ=long $(BIN)/python -m pytest -q tests/fuzz
+	XACROKIT_FUZZ=long $(BIN)/python -m pytest -q tests/fuzz tests/differential/test_generated.py
 
 clean:
 	rm -rf build .cache .pytest_cache
