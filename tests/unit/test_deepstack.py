@@ -199,3 +199,12 @@ def test_a_forked_child_gets_the_settings_of_other_threads_runs_back() -> None:
         sys.setrecursionlimit(limit)
         gc.enable()
     assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0
+
+
+def test_a_macro_recursing_thousands_deep_expands() -> None:
+    """xacro 2.1.1 fails at Python's recursion limit (~250 macro levels); we go on (README,
+    deliberate differences) up to --max-macro-depth."""
+    body = ('<xacro:macro name="down" params="n"><xacro:if value="${n}"><d n="${n}"/>'
+            '<xacro:down n="${n - 1}"/></xacro:if></xacro:macro><xacro:down n="3000"/>')
+    text = process_string(robot(body))
+    assert text.count("<d ") == 3000 and '<d n="1"/>' in text
