@@ -13,6 +13,11 @@ change. It does not run the reference: it compares xacrokit with itself. Speed t
 Per robot (or generated family case, see bench/generate.py): one in-process run after `--warm`
 runs (parsed trees are shared and hot subtrees compiled by then), and with `--cli` the whole
 `xacro` command. Needs valgrind (`apt-get install valgrind`).
+
+A run's count is the difference of two processes, one making one run more, so it also holds
+what that run leaves to the rest of the process (a collection, the teardown): right for A/B at
+one size, not for growth between sizes. For that, count inside the run alone: call it through
+`functools.reduce` and give callgrind `--collect-atstart=no --toggle-collect=functools_reduce`.
 """
 
 from __future__ import annotations
