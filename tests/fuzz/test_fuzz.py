@@ -17,16 +17,15 @@ import json
 import os
 import random
 import re
-import select
 import shutil
-import subprocess
 import sys
 import tempfile
 import textwrap
-import time
 from pathlib import Path
 
 import pytest
+
+from support.line_worker import LineWorker
 
 hypothesis = pytest.importorskip("hypothesis")
 from hypothesis import HealthCheck, given, settings  # noqa: E402
@@ -76,53 +75,17 @@ WORKER = textwrap.dedent(r'''
 ''')
 
 
-class Worker:
+class Worker(LineWorker):
     """A long-lived expansion process; a hang or crash is reported and the process replaced."""
 
     def __init__(self) -> None:
-        self.process: subprocess.Popen | None = None
-        self.buffer = b""
-
-    def start(self) -> None:
-        self.process = subprocess.Popen([sys.executable, "-c", WORKER], stdin=subprocess.PIPE,
-                                        stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, cwd=ROOT)
-        self.buffer = b""
-
-    def stop(self) -> None:
-        if self.process is not None:
-            self.process.kill()
-            self.process.wait()
-            self.process = None
+        super().__init__([sys.executable, "-c", WORKER], "worker", HANG_SECONDS, cwd=ROOT)
 
     def expand(self, text: str, filename: str, mappings: dict | None = None) -> dict:
-        if self.process is None or self.process.poll() is not None:
-            self.start()
-        process = self.process
-        assert process is not None and process.stdin is not None and process.stdout is not None
-        request = json.dumps({"text": text, "filename": filename, "mappings": mappings}) + "\n"
-        try:
-            process.stdin.write(request.encode())
-            process.stdin.flush()
-        except BrokenPipeError:
-            self.stop()
-            return {"status": "crash", "message": "the worker died before reading the input"}
-        deadline = time.monotonic() + HANG_SECONDS
-        fd = process.stdout.fileno()
-        while b"\n" not in self.buffer:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                self.stop()
-                return {"status": "hang", "message": f"no answer within {HANG_SECONDS}s"}
-            ready, _, _ = select.select([fd], [], [], left)
-            if ready:
-                chunk = os.read(fd, 1 << 16)
-                if not chunk:
-                    code = process.wait()
-                    self.process = None
-                    return {"status": "crash", "message": f"the worker exited with {code}"}
-                self.buffer += chunk
-        line, _, self.buffer = self.buffer.partition(b"\n")
-        return json.loads(line)
+        answer = self.ask({"text": text, "filename": filename, "mappings": mappings})
+        if "failed" in answer:
+            return {"status": answer["failed"], "message": answer["message"]}
+        return answer
 
 
 @pytest.fixture(scope="module")

@@ -24,13 +24,15 @@ from __future__ import annotations
 
 import json
 import os
-import select
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 from typing import Any, Mapping
+
+try:
+    from .line_worker import LineWorker   # the tests import this module from the support package
+except ImportError:   # run as the worker script (no package): its own folder is on sys.path
+    from line_worker import LineWorker
 
 ROOT = Path(__file__).resolve().parents[2]
 REFERENCE_PYTHON = ROOT / ".venv-ref" / "bin" / "python"
@@ -118,60 +120,23 @@ def _serve() -> None:  # pragma: no cover - runs in the reference's interpreter
 
 # -- the client side (runs in the tests) ---------------------------------------------------------
 
-class ReferenceWorker:
+class ReferenceWorker(LineWorker):
     """A long-lived reference process; after a hang or a crash it is replaced on the next call."""
 
     def __init__(self, timeout: float = 30.0) -> None:
-        self.timeout = timeout
-        self.process: subprocess.Popen | None = None
-        self.buffer = b""
-
-    def start(self) -> None:
         env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": os.environ.get("HOME", "/"),
                "LANG": "C.UTF-8", "PYTHONIOENCODING": "utf-8"}
-        self.process = subprocess.Popen([str(REFERENCE_PYTHON), __file__], stdin=subprocess.PIPE,
-                                        stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=env,
-                                        cwd=tempfile.gettempdir())
-        self.buffer = b""
-
-    def stop(self) -> None:
-        if self.process is not None:
-            self.process.kill()
-            self.process.wait()
-            self.process = None
+        super().__init__([str(REFERENCE_PYTHON), __file__], "reference worker", timeout,
+                         cwd=tempfile.gettempdir(), env=env)
 
     def run(self, files: Mapping[str, str], entry: str, mappings: Mapping[str, str] | None = None,
             folder: str | os.PathLike[str] | None = None) -> dict[str, Any]:
         """The reference's answer for `entry` among `files` (see the module docstring)."""
-        if self.process is None or self.process.poll() is not None:
-            self.start()
-        process = self.process
-        assert process is not None and process.stdin is not None and process.stdout is not None
-        request = {"files": dict(files), "entry": entry, "mappings": dict(mappings or {}),
-                   "folder": os.fspath(folder) if folder is not None else None}
-        try:
-            process.stdin.write((json.dumps(request) + "\n").encode())
-            process.stdin.flush()
-        except BrokenPipeError:
-            self.stop()
-            return {"ok": False, "error": "the reference worker died", "crash": True}
-        deadline = time.monotonic() + self.timeout
-        fd = process.stdout.fileno()
-        while b"\n" not in self.buffer:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                self.stop()
-                return {"ok": False, "error": f"no answer within {self.timeout}s", "hang": True}
-            ready, _, _ = select.select([fd], [], [], left)
-            if ready:
-                chunk = os.read(fd, 1 << 16)
-                if not chunk:
-                    code = process.wait()
-                    self.process = None
-                    return {"ok": False, "error": f"the reference worker exited with {code}", "crash": True}
-                self.buffer += chunk
-        line, _, self.buffer = self.buffer.partition(b"\n")
-        return json.loads(line)
+        answer = self.ask({"files": dict(files), "entry": entry, "mappings": dict(mappings or {}),
+                           "folder": os.fspath(folder) if folder is not None else None})
+        if "failed" in answer:
+            return {"ok": False, "error": answer["message"], answer["failed"]: True}
+        return answer
 
 
 if __name__ == "__main__":
