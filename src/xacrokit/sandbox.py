@@ -224,7 +224,7 @@ class Policy:
         while stack:
             item, depth = stack.pop()
             kind = type(item)
-            if item is _LEAVE:
+            if item is _LEAVE:   # its pair holds the container's id, not a depth
                 path.discard(depth)
             elif isinstance(item, _TEXTS):
                 total += len(item) + 2
@@ -266,12 +266,9 @@ class Policy:
         """A comparison chain, with the walking of big containers counted as work. The
         comparators after the first come as functions that evaluate them: like Python's, the
         chain stops at its first false comparison, and what follows is never evaluated."""
-        name = ops[0]
-        self.charge(1 + _walk_cost(left, right, name))
-        if not _COMPARE_OPS[name](left, right):
-            return False
-        for name, comparator in zip(ops[1:], later):
-            left, right = right, comparator()
+        for index, name in enumerate(ops):
+            if index:
+                left, right = right, later[index - 1]()
             self.charge(1 + _walk_cost(left, right, name))
             if not _COMPARE_OPS[name](left, right):
                 return False

@@ -80,13 +80,10 @@ def make_loader(evaluate_unit: Callable[[str], Any]) -> type:
             return float(evaluate_unit(loader.construct_scalar(node))) * factor
         return construct
 
-    def with_units(base: type) -> type:
-        loader = type("Loader", (base,), {})
-        for tag, factor in UNIT_TAGS.items():
-            loader.add_constructor(tag, unit_constructor(factor))
-        return loader
-
-    return with_units(yaml.SafeLoader)
+    loader = type("Loader", (yaml.SafeLoader,), {})
+    for tag, factor in UNIT_TAGS.items():
+        loader.add_constructor(tag, unit_constructor(factor))
+    return loader
 
 
 # Plain documents already read, by text, with their size: a memo of a pure function (like the
