@@ -8,7 +8,7 @@ if TYPE_CHECKING:
     from typing import Any, Callable, Mapping
 
 from .context import UNTRUSTED_LIMITS, Context, Options
-from .deepstack import run_deep, run_here_begin, run_here_end
+from .deepstack import pause_gc, resume_gc, run_deep, run_here_begin, run_here_end
 from .dom import Document
 from .errors import Diagnostic, InternalError, XacroError, fail
 from .expander import Expander
@@ -97,13 +97,30 @@ def expand_string(text: str, filename: Any = None, mappings: Mapping[str, Any] |
 
 def process_file(path: Any, mappings: Mapping[str, Any] | None = None, **kwargs: Any) -> str:
     """The expanded XML text of a file, exactly as `xacro FILE` prints it."""
-    return expand_file(path, mappings, text_only=True, prewrite=True, **kwargs).text
+    paused = pause_gc()
+    try:
+        return _text_of(expand_file(path, mappings, text_only=True, prewrite=True, **kwargs))
+    finally:
+        resume_gc(paused)
 
 
 def process_string(text: str, filename: Any = None, mappings: Mapping[str, Any] | None = None,
                    **kwargs: Any) -> str:
     """The expanded XML text of a string (the banner names `filename`, or '<string>')."""
-    return expand_string(text, filename, mappings, text_only=True, prewrite=True, **kwargs).text
+    paused = pause_gc()
+    try:
+        return _text_of(expand_string(text, filename, mappings, text_only=True, prewrite=True,
+                                      **kwargs))
+    finally:
+        resume_gc(paused)
+
+
+def _text_of(result: Result) -> str:
+    # Called with the cyclic collector paused (as during the expansion) until the document is
+    # freed: a collection while writing it out would walk every object the expansion made (the
+    # whole document is in the youngest generation), and with many included files that walk,
+    # not the writing, is what grows faster than the document.
+    return result.text
 
 
 def _options(options: Options | None, root_dir: Any, settings: dict[str, Any]) -> Options:

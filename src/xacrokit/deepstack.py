@@ -218,6 +218,20 @@ def _resume_gc(shared: _Shared) -> None:
         gc.enable()
 
 
+def pause_gc() -> _Shared:
+    """Pause the cyclic collector around more than an expansion (api: a run whose text alone is
+    wanted, until its objects are freed); hand the result to resume_gc."""
+    shared = _SHARED
+    with shared.lock:
+        _pause_gc(shared)
+    return shared
+
+
+def resume_gc(shared: _Shared) -> None:
+    with shared.lock:
+        _resume_gc(shared)
+
+
 # -- runs in the caller's thread --------------------------------------------------------------
 #
 # Handing a run to another thread costs more than its stack: the two switches and the other

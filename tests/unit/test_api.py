@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 import math
 import os
 import sys
@@ -311,6 +312,67 @@ def test_a_dropped_result_leaves_no_reference_cycles(files: Path) -> None:
         gc.garbage.clear()
         gc.enable()
     assert not kinds & {"Element", "Text", "Document", "SourceFile", "Context", "Scope", "xmlparser"}
+
+
+def _collections_during(run: Callable[[], object]) -> list[set[str]]:
+    """For each collection the cyclic collector started while `run` ran, with a threshold of one
+    allocation (so any moment it is on shows), the xacrokit functions it interrupted."""
+    import gc
+    started: list[set[str]] = []
+
+    def watch(phase: str, info: dict[str, int]) -> None:
+        if phase == "start":
+            frame, names = sys._getframe(1), set()
+            while frame is not None:
+                if "xacrokit" in frame.f_code.co_filename:
+                    names.add(frame.f_code.co_name)
+                frame = frame.f_back
+            started.append(names)
+
+    threshold = gc.get_threshold()
+    gc.collect()
+    gc.set_threshold(1)
+    gc.callbacks.append(watch)
+    try:
+        run()
+    finally:
+        gc.callbacks.remove(watch)
+        gc.set_threshold(*threshold)
+    return started
+
+
+@pytest.mark.parametrize("entry", ["file", "string"])
+def test_text_runs_never_collect_while_expanding_or_writing(files: Path, entry: str) -> None:
+    """process_file/process_string keep the cyclic collector paused until the document is
+    written out and freed: a collection in between walks every object of the document."""
+    import gc
+    text = (files / "robot.xacro").read_text()
+
+    def run() -> object:
+        if entry == "file":
+            return process_file(files / "robot.xacro")
+        return process_string(text, str(files / "robot.xacro"))
+
+    expected = run()
+    seen = _collections_during(lambda: run() == expected or pytest.fail("output changed"))
+    assert [names for names in seen if names & {"_text_of", "serialize", "expand_document"}] == []
+    # the probe itself sees collections where they may happen
+    assert _collections_during(lambda: expand_file(files / "robot.xacro").text) != []
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        run()
+        assert not gc.isenabled()   # a caller's own pause is left as it was
+    finally:
+        gc.enable()
+
+
+def test_a_failing_text_run_turns_the_collector_back_on() -> None:
+    import gc
+    with pytest.raises(XacroError):
+        process_string(robot('<a b="${missing}"/>'))
+    assert gc.isenabled()
+    assert _collections_during(lambda: [[] for _ in range(3)]) != []
 
 
 def test_evaluated_attributes_count_toward_the_output_limit_as_they_are_made() -> None:
