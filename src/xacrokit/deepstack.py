@@ -34,7 +34,17 @@ STACK_BYTES = 512 * 1024 * 1024   # address space only; pages are used as deep r
 RECURSION_LIMIT = 2_000_000
 KEEP_PAGES = 2048   # a thread that has faulted in more pages (8 MB) is not kept
 
-_deep = _thread._local()
+
+
+class _ThreadState(_thread._local):
+    """Per thread: whether it is a big-stack thread (`active`), or in a run in its caller's
+    thread (`here`). The class defaults answer for a thread that never set them, so reading
+    one does not raise (and format) an AttributeError on every run."""
+    active = False
+    here = False
+
+
+_deep = _ThreadState()
 
 
 class _Shared:
@@ -137,7 +147,7 @@ def _may_keep(worker: _Worker) -> bool:
 def run_deep(function: Callable[..., Any], *args: Any) -> Any:
     """Run `function` where deep recursion is safe: a thread with a big stack and a high limit
     (inline when already on one, or inside a run in the caller's thread, which stays there)."""
-    if getattr(_deep, "active", False) or getattr(_deep, "here", False):
+    if _deep.active or _deep.here:
         return function(*args)
     outcome: dict[str, Any] = {}
     done = _thread.allocate_lock()
@@ -246,7 +256,7 @@ HERE_LIMIT = 1000 * 4   # a caller's recursion limit above this may not be safe 
 def run_here_begin() -> _Shared | None:
     """If a run may start in the caller's thread now, the state to hand to run_here_end."""
     shared = _SHARED
-    if getattr(_deep, "active", False) or sys.getrecursionlimit() > HERE_LIMIT:
+    if _deep.active or sys.getrecursionlimit() > HERE_LIMIT:
         return None
     with shared.lock:
         if shared.deep or shared.deep_waiting:
@@ -270,4 +280,4 @@ def run_here_end(shared: _Shared) -> None:
 
 def running_here() -> bool:
     """Whether this thread is in a run in its caller's thread (a nested run stays in it)."""
-    return getattr(_deep, "here", False)
+    return _deep.here

@@ -64,11 +64,11 @@ def read_bytes(path: str, size: int | None = None) -> bytes:
 
     `size` is the file's size from a stat just made, if the caller has one: reading exactly
     that many bytes then ends the read without asking for more (a file that grew meanwhile
-    gives more, and is read on to its end)."""
+    gives more, and is read on to its end). Without it the file is read until a read gives
+    nothing: a second read costs less than an fstat and its stat_result (the top file of a
+    run, which is not stat'ed before)."""
     fd = os.open(path, _READ_FLAGS)
     try:
-        if size is None:
-            size = os.fstat(fd).st_size
         data = os.read(fd, size + 1 if size else 1 << 16)   # a regular file: all of it at once
         if len(data) == size or not data:
             return data

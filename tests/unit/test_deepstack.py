@@ -49,6 +49,27 @@ def test_an_ordinary_run_stays_in_the_callers_thread(threads_used: list[int]) ->
     assert threads_used == [_thread.get_ident()]
 
 
+def test_a_run_in_its_callers_thread_is_seen_in_that_thread_only() -> None:
+    """Each thread has its own state: another thread, which never ran anything, is not in a run
+    while this one is, and this one is not once its run has ended."""
+    seen: dict[str, bool] = {}
+
+    def other() -> None:
+        seen["other"] = deepstack.running_here()
+
+    here = deepstack.run_here_begin()
+    assert here is not None
+    try:
+        seen["this"] = deepstack.running_here()
+        thread = threading.Thread(target=other)
+        thread.start()
+        thread.join()
+    finally:
+        deepstack.run_here_end(here)
+    assert seen == {"this": True, "other": False}
+    assert not deepstack.running_here()
+
+
 def test_a_deep_run_is_done_again_on_a_big_stack(threads_used: list[int]) -> None:
     limit = sys.getrecursionlimit()
     assert '<a v="3000"/>' in process_string(robot(deep_chain(3000)))

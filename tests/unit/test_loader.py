@@ -413,7 +413,7 @@ def test_parse_source_always_makes_a_new_tree() -> None:
 
 # -- reading files ------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("content", [b"", b"<r/>", b"x" * 200_000, "é\u00e9".encode()])
+@pytest.mark.parametrize("content", [b"", b"<r/>", b"z" * (1 << 16), b"x" * 200_000, "é\u00e9".encode()])
 def test_read_bytes_gives_the_whole_file(tmp_path: Path, content: bytes) -> None:
     from xacrokit.loader import read_bytes
     path = tmp_path / "f.xacro"
