@@ -97,30 +97,27 @@ def expand_string(text: str, filename: Any = None, mappings: Mapping[str, Any] |
 
 def process_file(path: Any, mappings: Mapping[str, Any] | None = None, **kwargs: Any) -> str:
     """The expanded XML text of a file, exactly as `xacro FILE` prints it."""
-    paused = pause_gc()
-    try:
-        return _text_of(expand_file(path, mappings, text_only=True, prewrite=True, **kwargs))
-    finally:
-        resume_gc(paused)
+    return _text_of(expand_file, path, mappings, **kwargs)
 
 
 def process_string(text: str, filename: Any = None, mappings: Mapping[str, Any] | None = None,
                    **kwargs: Any) -> str:
     """The expanded XML text of a string (the banner names `filename`, or '<string>')."""
+    return _text_of(expand_string, text, filename, mappings, **kwargs)
+
+
+def _text_of(expand: Callable[..., Result], *args: Any, **kwargs: Any) -> str:
+    """The text of a run whose text alone is wanted, made with the cyclic collector paused (as
+    during the expansion) until its document is written and freed: a collection while writing
+    would walk every object the expansion made (the whole document is in the youngest
+    generation), and with many included files that walk, not the writing, grows faster than
+    the document."""
     paused = pause_gc()
     try:
-        return _text_of(expand_string(text, filename, mappings, text_only=True, prewrite=True,
-                                      **kwargs))
+        # `.text` drops the Result (and its document) before the collector resumes
+        return expand(*args, text_only=True, prewrite=True, **kwargs).text
     finally:
         resume_gc(paused)
-
-
-def _text_of(result: Result) -> str:
-    # Called with the cyclic collector paused (as during the expansion) until the document is
-    # freed: a collection while writing it out would walk every object the expansion made (the
-    # whole document is in the youngest generation), and with many included files that walk,
-    # not the writing, is what grows faster than the document.
-    return result.text
 
 
 def _options(options: Options | None, root_dir: Any, settings: dict[str, Any]) -> Options:

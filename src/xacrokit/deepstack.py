@@ -35,7 +35,6 @@ RECURSION_LIMIT = 2_000_000
 KEEP_PAGES = 2048   # a thread that has faulted in more pages (8 MB) is not kept
 
 
-
 class _ThreadState(_thread._local):
     """Per thread: whether it is a big-stack thread (`active`), or in a run in its caller's
     thread (`here`). The class defaults answer for a thread that never set them, so reading

@@ -355,7 +355,8 @@ def test_text_runs_never_collect_while_expanding_or_writing(files: Path, entry: 
 
     expected = run()
     seen = _collections_during(lambda: run() == expected or pytest.fail("output changed"))
-    assert [names for names in seen if names & {"_text_of", "serialize", "expand_document"}] == []
+    # expanding, and writing out (Result.text); a collection as the pause begins is harmless
+    assert [names for names in seen if names & {"expand_document", "text", "serialize"}] == []
     # the probe itself sees collections where they may happen
     assert _collections_during(lambda: expand_file(files / "robot.xacro").text) != []
     assert gc.isenabled()
