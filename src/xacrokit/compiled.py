@@ -46,11 +46,13 @@ class Compiled:
     """A checked expression: plain code, a lambda taking the choke-point functions (`guarded`),
     a lone name, or a tree run directly until it is used often (`run`, `make`)."""
 
-    __slots__ = ("source", "code", "guarded", "stores", "name", "run", "make", "uses", "first_run")
+    __slots__ = ("source", "code", "guarded", "stores", "name", "run", "make", "uses", "first_run",
+                 "warnings")
 
     def __init__(self, source: str, code: types.CodeType | None, guarded: bool, stores: bool = False,
                  name: str | None = None, run: Callable[[Any, tuple], Any] | None = None,
-                 make: Callable[[], types.CodeType | None] | None = None) -> None:
+                 make: Callable[[], types.CodeType | None] | None = None,
+                 warnings: tuple[str, ...] = ()) -> None:
         self.source = source
         self.code = code
         self.guarded = guarded
@@ -63,6 +65,9 @@ class Compiled:
         self.make = make
         self.uses = 0
         self.first_run: object = None   # the token of the run that ran it first (sandbox.Policy)
+        # what Python's compiler warned about it (`1 is 1`), reported by each run that uses it
+        # at the expression's place (Context.expression_warnings), never printed by Python
+        self.warnings = warnings
 
     def materialize(self) -> types.CodeType | None:
         """The code, made now if it is not yet (None for a lone name, or code Python refused)."""

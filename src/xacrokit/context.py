@@ -113,6 +113,7 @@ class Context:
         self.floors: dict[int, list[int]] = {}
         self.diagnostics = 0
         self.diagnostic_chars = 0
+        self.warned: set[tuple] = set()   # (compiled expression, place) of the warnings reported
         self.empty_builtins: dict[str, Any] = {}   # every scope's __builtins__ (one per run)
         self.file_identities: dict[str, Any] = {}   # include name -> Expander.file_identity
         self.statuses: dict[str, os.stat_result | None] = {}   # path -> Context.status
@@ -160,6 +161,22 @@ class Context:
     def warn(self, message: str, pos: Pos | None = None, hint: str | None = None) -> None:
         if self.verbosity > 0:
             self.report(Diagnostic("warning", message, pos or self.here, self.frame, hint))
+
+    def expression_warnings(self, compiled: Any, written: str | None) -> None:
+        """Report what Python's compiler warned about an expression (compiled.Compiled.warnings)
+        once per run and place: where it is `written` in the file (`${1 is 1}`), or here (None:
+        not written in an XML file, a YAML unit's expression)."""
+        key = (compiled, self.here)
+        if key in self.warned or self.verbosity == 0:
+            return
+        self.warned.add(key)
+        pos = self.here
+        if written is not None:
+            from .locate import expression_position   # only when there is something to report
+            pos = expression_position(pos, written)
+        for message in compiled.warnings:
+            self.report(Diagnostic("warning", message, pos, self.frame,
+                                   notes=[f"when compiling expression '{compiled.source}'"]))
 
     def user_message(self, severity: str, parts: tuple[Any, ...], location: bool) -> None:
         if severity != "message" and self.verbosity == 0:
@@ -294,6 +311,8 @@ class Context:
             compiled = compile_expression(text)
         except ExpressionError as exc:
             fail(f"invalid expression: {text} ({exc.message})")
+        if compiled.warnings:
+            self.expression_warnings(compiled, None)
         return self.policy.evaluate(compiled, self.new_scope())
 
     # -- substitution args (Host of substitution) --------------------------------------------

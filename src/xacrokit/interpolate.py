@@ -101,9 +101,12 @@ def plan_of(text: str) -> Any:
             parts.append(token.value)
         elif token.kind == EXPR and "$" not in token.value:
             try:
-                parts.append((compile_expression(token.value), token))
+                compiled = compile_expression(token.value)
             except ExpressionError:
                 return _GENERAL
+            if compiled.warnings:   # the general path reports them (_eval_expression)
+                return _GENERAL
+            parts.append((compiled, token))
         else:
             return _GENERAL
     if len(parts) == 1 and type(parts[0]) is tuple:
@@ -175,6 +178,8 @@ def _eval_expression(token: Token, scope: Any, ctx: Any) -> Any:
         else:
             _mark(err, token)
         raise err from None
+    if compiled.warnings:
+        ctx.expression_warnings(compiled, "${" + token.value + "}")
     return evaluate_compiled(compiled, token, scope, ctx)
 
 

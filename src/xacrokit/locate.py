@@ -148,6 +148,26 @@ def text_position(node: Any, span: tuple[int, int | None] | None = None,
                  min(begin + length - 1, len(source.text)) if length else None)
 
 
+def expression_position(pos: Pos | None, written: str) -> Pos | None:
+    """Where the expression `written` (as in the file, `${...}`) is, near `pos`: in the tag
+    that starts there (an element's position), else the nearest before it (a text's position
+    is where it ends; a property's value is defined earlier), else the nearest after it;
+    `pos` itself when its file does not hold it as written (entities, another file)."""
+    if pos is None or pos.file is None:
+        return pos
+    source = pos.file
+    text = source.text
+    at = source.offset(pos.line, pos.col)
+    found = text.find(written, at, tag_end(text, at)) if text.startswith("<", at) else -1
+    if found < 0:
+        found = text.rfind(written, 0, at)
+    if found < 0:
+        found = text.find(written, at)
+    if found < 0:
+        return pos
+    return _span(source, found, found + len(written) - 1)
+
+
 def _span(source: SourceFile, begin: int, finish: int | None) -> Pos:
     line, col = source.position(begin)
     end = None

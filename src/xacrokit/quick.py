@@ -349,16 +349,18 @@ class _Parser:
         tokens = self.tokens
         while True:
             token = tokens[self.at][0]
-            if token == "(":
-                self.at += 1
-                value = self._call(value)
-            elif token == "[":
+            if token == "(" or token == "[":
                 if value[0] == _N_CONST:
-                    raise _NotQuick   # `1[0]`: Python warns when it compiles it
+                    # `1(0)`, `1[0]`: Python warns when it compiles them; the general compiler
+                    # keeps its warning for the run to report (compiled.Compiled.warnings)
+                    raise _NotQuick
                 self.at += 1
-                index = self.test()
-                self._take("]")
-                value = (_N_ITEM, value, index)
+                if token == "(":
+                    value = self._call(value)
+                else:
+                    index = self.test()
+                    self._take("]")
+                    value = (_N_ITEM, value, index)
             elif token == ".":
                 self.at += 1
                 name, kind = tokens[self.at]

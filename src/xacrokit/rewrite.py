@@ -14,6 +14,7 @@ from __future__ import annotations
 # The C module behind `ast`: the same node classes, without ast.py's start-up cost
 import _ast as ast
 import types
+import warnings
 
 from .compiled import HELPERS, Compiled, ExpressionError
 
@@ -55,25 +56,38 @@ _NO_ARGUMENTS = ast.arguments(posonlyargs=[], args=[], kwonlyargs=[], kw_default
 
 def compile_checked(source: str, text: str) -> Compiled:
     """Parse, check and compile one expression (`text` is `source` stripped)."""
-    body, rewriter = checked_tree(source, text)
+    body, rewriter, warned = checked_tree(source, text)
     try:
         if not rewriter.guarded:
-            return Compiled(text, compile(ast.Expression(body), "<expression>", "eval"), False)
+            code, more = _compile(ast.Expression(body))
+            return Compiled(text, code, False, warnings=warned + more)
         wrapper = ast.Expression(_located(ast.Lambda(args=_HELPER_ARGUMENTS, body=body), body))
-        module = compile(wrapper, "<expression>", "eval")
+        module, more = _compile(wrapper)
     except SyntaxError as exc:
         # what Python's parser lets through and its compiler refuses (`f(a=1, a=2)`)
         raise ExpressionError(f"invalid syntax: {exc.msg}") from None
     lambda_code = next(c for c in module.co_consts if isinstance(c, types.CodeType))
-    return Compiled(text, lambda_code, True, rewriter.stores)
+    return Compiled(text, lambda_code, True, rewriter.stores, warnings=warned + more)
 
 
-def checked_tree(source: str, text: str) -> tuple[Any, _Rewriter]:
-    """The checked and rewritten expression tree, and the rewriter (whether it guarded or
-    stored anything); ExpressionError with an offset into `source` when it is refused."""
+def _compile(source: Any, flags: int = 0) -> tuple[Any, tuple[str, ...]]:
+    """compile() in "eval" mode, and the messages of the SyntaxWarnings it gave (`1 is 1`),
+    kept for the run to report at the expression's place instead of Python printing
+    `<expression>:1: SyntaxWarning: ...`. (Other warnings, such as 3.11's DeprecationWarning
+    for an invalid escape, are dropped: Python does not show them by default either.)"""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")   # every one, even under -W error or seen before
+        result = compile(source, "<expression>", "eval", flags)
+    return result, tuple(str(w.message) for w in caught if issubclass(w.category, SyntaxWarning))
+
+
+def checked_tree(source: str, text: str) -> tuple[Any, _Rewriter, tuple[str, ...]]:
+    """The checked and rewritten expression tree, the rewriter (whether it guarded or stored
+    anything) and the parser's warnings (see _compile); ExpressionError with an offset into
+    `source` when it is refused."""
     lead = len(source) - len(source.lstrip())
     try:
-        tree = compile(text, "<expression>", "eval", ast.PyCF_ONLY_AST)
+        tree, warned = _compile(text, ast.PyCF_ONLY_AST)
     except SyntaxError as exc:
         offset = None
         if exc.offset and (exc.lineno or 1) == 1:
@@ -90,7 +104,7 @@ def checked_tree(source: str, text: str) -> tuple[Any, _Rewriter]:
         raise
     except RecursionError:
         raise ExpressionError("invalid expression: it is nested too deeply") from None
-    return body, rewriter
+    return body, rewriter, warned
 
 
 def _located(node: Any, ref: ast.AST) -> Any:

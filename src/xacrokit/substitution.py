@@ -31,6 +31,7 @@ if TYPE_CHECKING:
         def current_dirname(self) -> str: ...
         def cwd(self) -> str: ...
         def eval_builtins(self) -> dict[str, Any]: ...
+        def expression_warnings(self, compiled: Any, written: str | None) -> None: ...
 
 
 def substitute(text: str, host: Host) -> str:
@@ -160,6 +161,8 @@ def evaluate(expression: str, host: Host) -> str:
         compiled = compile_expression(expression)
     except ExpressionError as exc:
         fail(f"{exc.message} in $(eval {expression})")
+    if compiled.warnings:
+        host.expression_warnings(compiled, f"$(eval {expression})")
     names = _EvalNames(eval_functions(host), host)
     try:
         return host.policy.text(host.policy.evaluate(compiled, names))

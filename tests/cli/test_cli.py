@@ -519,6 +519,35 @@ def test_q_suppresses_warnings(project: Path, quiet: list[str]) -> None:
     assert result.stdout == ours(["pi.xacro"], project).stdout
 
 
+WARNED = ('<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+          '  <xacro:property name="x" value="1000"/>\n'
+          '  <link name="${x is 1000}"/>\n'
+          '</robot>\n')
+
+
+def test_pythons_compiler_warning_is_ours_and_located(tmp_path: Path) -> None:
+    """Python's SyntaxWarning about an expression comes as our warning at the expression
+    (the reference lets Python print `<expression>:1: SyntaxWarning: ...`)."""
+    (tmp_path / "w.xacro").write_text(WARNED)
+    result = ours(["w.xacro"], tmp_path)
+    assert result.returncode == 0
+    assert result.stderr == (
+        'w.xacro:3:15: warning: "is" with a literal. Did you mean "=="?\n'
+        '    3 |   <link name="${x is 1000}"/>\n'
+        '      |               ^' + '~' * (len('${x is 1000}') - 1) + '\n'
+        "  when compiling expression 'x is 1000'\n")
+    assert ours(["-q", "w.xacro"], tmp_path).stderr == ""
+
+
+@needs_reference
+def test_reference_gets_the_same_compiler_warning(tmp_path: Path) -> None:
+    (tmp_path / "w.xacro").write_text(WARNED)
+    expected = reference(["w.xacro"], tmp_path)
+    assert expected.returncode == 0
+    assert 'SyntaxWarning: "is" with a literal. Did you mean "=="?' in expected.stderr
+    assert ours(["w.xacro"], tmp_path).stdout == expected.stdout
+
+
 def test_v_on_a_clean_file_is_silent(project: Path) -> None:
     result = ours(["-v", "good.xacro"], project)
     assert result.returncode == 0

@@ -16,8 +16,8 @@ xacrokit in-process, three ways (VARIANTS: api.process_file as the command does 
 with every subtree compiled at once, and expand_file's full document). When the reference
 succeeds, our text must be byte-identical and we must warn exactly when it prints warnings;
 when it fails, we must fail too, with a XacroError that is not an internal error. (Python's
-own SyntaxWarnings are not compared: a process shows each once, and both sides run many
-documents in one process.)
+own SyntaxWarnings, which the reference lets Python print and we report as located warnings,
+are compared apart: each one we report, Python gave the reference too.)
 
 The generator stays away from the documented deliberate differences (README, "Deliberate
 differences"): no `scope="parent"` at the top level, `xacro:attribute` values are always text,
@@ -1324,9 +1324,8 @@ def run_ours(folder: Path, mappings: dict[str, str], variant: str = "process_fil
     hot = subtree.HOT
     os.chdir(folder)
     try:
-        # Python's own warnings (SyntaxWarning from compiling an expression) are recorded apart
-        # and not compared: compiled expressions are reused across the runs of a process, so
-        # only the first run shows them (the command, a fresh process, shows them as 2.1.1 does)
+        # Python's own warnings are recorded apart (none is expected: compiling an expression
+        # keeps its SyntaxWarnings for the run to report, see below)
         with python_warnings.catch_warnings(record=True) as caught:
             python_warnings.simplefilter("always")
             if variant == "document":
@@ -1336,7 +1335,12 @@ def run_ours(folder: Path, mappings: dict[str, str], variant: str = "process_fil
                     subtree.HOT = 0
                 text = api.process_file(ENTRY, dict(mappings), on_warning=warnings.append)
         shown = [f"{w.category.__name__}: {w.message}" for w in caught if w.category not in SILENT]
-        return {"ok": True, "output": text, "warnings": [w.headline() for w in warnings], "pywarnings": shown}
+        # what Python's compiler warned about is ours to report (Context.expression_warnings),
+        # located; the reference lets Python print it, so it is compared with its pywarnings
+        compiling = [w for w in warnings if any(n.startswith("when compiling expression") for n in w.notes)]
+        return {"ok": True, "output": text, "pywarnings": shown,
+                "warnings": [w.headline() for w in warnings if w not in compiling],
+                "compile_warnings": [f"SyntaxWarning: {w.message}" for w in compiling]}
     except InternalError as exc:
         return {"ok": False, "error": str(exc), "bug": True}
     except XacroError as exc:
@@ -1427,5 +1431,9 @@ def test_generated_document_matches_reference(reference, scratch, case):
             assert actual["ok"], f"{variant}: reference succeeded, we failed: {actual['error']}"
             assert actual["output"] == expected["output"], f"{variant}: outputs differ"
             assert bool(actual["warnings"]) == bool(expected["stderr"]), f"{variant}: warnings differ"
+            assert set(actual["compile_warnings"]) <= set(expected["pywarnings"]), \
+                f"{variant}: we report a compiler warning Python did not give the reference"
+            assert not [w for w in actual["pywarnings"] if w.startswith("SyntaxWarning")], \
+                f"{variant}: Python's compiler warning escaped (not reported at its place)"
         else:
             assert not actual["ok"], f"{variant}: reference failed ({expected['error']}), we succeeded"

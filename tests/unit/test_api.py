@@ -156,6 +156,54 @@ def test_verbosity_zero_silences_warnings() -> None:
     assert seen == [] and result.diagnostics == []
 
 
+IS_LITERAL = '"is" with a literal. Did you mean "=="?'
+COMPILER_WARNS = ('<robot name="r" ' + NS + '>\n'
+                  '  <xacro:macro name="m"><link name="${x is 1}"/></xacro:macro>\n'
+                  '  <xacro:property name="x" value="1"/>\n'
+                  '  <xacro:m/><xacro:m/>\n'
+                  '  <link name="b${x is 1}"/>\n'
+                  '  <link name="$(eval 1 is 1)"/>\n'
+                  '</robot>\n')
+
+
+def compiler_warnings(result: Result) -> list[tuple[int, int, int | None, str, list[str]]]:
+    return [(d.pos.line, d.pos.col, d.pos.end, d.message, d.notes) for d in result.diagnostics]
+
+
+def test_compiler_warnings_are_located_once_per_place_and_run() -> None:
+    """Python's SyntaxWarning about an expression is a warning of ours, at the expression: once
+    for a macro body used twice, once for each other place; in a later run of the same
+    (memoised) expression, again."""
+    for _ in range(2):
+        result = expand_string(COMPILER_WARNS, "w.xacro")
+        assert compiler_warnings(result) == [
+            (2, 37, 45, IS_LITERAL, ["when compiling expression 'x is 1'"]),
+            (5, 16, 24, IS_LITERAL, ["when compiling expression 'x is 1'"]),
+            (6, 15, 28, IS_LITERAL, ["when compiling expression '1 is 1'"]),
+        ]
+        assert result.text.count("True") == 4 and "bTrue" in result.text
+
+
+def test_compiler_warnings_never_reach_pythons_warnings() -> None:
+    import warnings
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        expand_string(COMPILER_WARNS, "w.xacro").text
+    assert [w for w in caught if issubclass(w.category, SyntaxWarning)] == []
+
+
+def test_compiler_warnings_are_silenced_by_verbosity_zero() -> None:
+    seen: list[Diagnostic] = []
+    assert "bTrue" in process_string(COMPILER_WARNS, "w.xacro", on_warning=seen.append, verbosity=0)
+    assert seen == []
+
+
+def test_compiler_warning_of_a_property_points_at_its_value() -> None:
+    text = robot('\n<xacro:property name="p" value="${2 is 2}"/>\n<link name="${p}"/>\n')
+    [warning] = expand_string(text, "p.xacro").diagnostics
+    assert (warning.pos.line, warning.pos.col, warning.message) == (2, 33, IS_LITERAL)
+
+
 # -- errors ---------------------------------------------------------------------------------------------
 
 def test_error_raises_with_position() -> None:

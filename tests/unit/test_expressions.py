@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import ast
 import types
+import warnings
 from typing import Any
 
 import pytest
@@ -460,3 +461,36 @@ def test_literals_and_operators_are_constant(source: str) -> None:
                                     "1 +", "__import__", "[1, 2] + [3]", "1 in (1, 2)"])
 def test_anything_named_called_or_guarded_is_not_constant(source: str) -> None:
     assert not is_constant(source)
+
+
+# -- Python's compiler warnings ------------------------------------------------------------------
+
+@pytest.mark.parametrize("source, message", [
+    ("x is 1", '"is" with a literal. Did you mean "=="?'),
+    ("x is not 1.5", '"is not" with a literal. Did you mean "!="?'),
+    ("[1, 2][1, 2]", "list indices must be integers or slices, not tuple; perhaps you missed a comma?"),
+])
+def test_compiler_warnings_are_kept_not_printed(source: str, message: str) -> None:
+    """What Python's compiler warns about goes on the Compiled (for the run to report at the
+    expression's place), never to Python's warnings, even where they are errors (-W error)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("error")
+        compiled = compile_checked(source, source)
+    assert compiled.warnings == (message,)
+    assert caught == []
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        assert compile_expression(source).warnings == (message,)
+    assert caught == []
+
+
+@pytest.mark.parametrize("source", ["x == 1", "x is None", "a + 1", "f(1)[0]", "'ab'.upper()"])
+def test_expressions_python_does_not_warn_about_have_no_warnings(source: str) -> None:
+    assert compile_expression(source).warnings == ()
+    assert compile_checked(source, source).warnings == ()
+
+
+def test_a_compiled_warning_is_kept_for_the_guarded_lambda_too() -> None:
+    compiled = compile_checked("f(x) is 2", "f(x) is 2")
+    assert compiled.guarded
+    assert compiled.warnings == ('"is" with a literal. Did you mean "=="?',)

@@ -440,3 +440,14 @@ def test_a_lazy_property_failing_inside_mixed_text_fails_once(scope: Scope, ctx:
     assert "division by zero" in err.message
     assert scope["items"] == []
     assert any("when evaluating expression" in note for note in err.notes)
+
+
+def test_an_expression_python_warns_about_is_evaluated_the_general_way(ctx: Context, scope: Scope) -> None:
+    """No plan for it: the general path reports the compiler's warning (once per place) and
+    evaluates it as Python does."""
+    assert plan_of("${width is 3}") is _GENERAL
+    assert plan_of("a ${width is 3} b") is _GENERAL
+    assert eval_text("${width is 3}", scope, ctx) is True
+    assert eval_text("${width is 3}", scope, ctx) is True
+    assert [(d.severity, d.message) for d in ctx.reported] == [   # type: ignore[attr-defined]
+        ("warning", '"is" with a literal. Did you mean "=="?')]

@@ -7,7 +7,7 @@ import pytest
 from xacrokit.dom import Comment, Element, Text
 from xacrokit.loader import parse_source
 from xacrokit.locate import (attribute_name_position, attribute_position, attribute_value_span,
-                             raw_offset, tag_end, text_position)
+                             expression_position, raw_offset, tag_end, text_position)
 from xacrokit.source import Pos, SourceFile
 
 
@@ -234,3 +234,35 @@ def test_text_position_of_comment() -> None:
                 if isinstance(c, Comment)]
     node = comments[1]
     assert where(text_position(node, (5, 7), "${nope}")) == (3, 10, 16)
+
+
+# -- expression_position: where a warned-about expression is written ---------------------------
+
+def test_expression_position_in_the_tag_at_pos() -> None:
+    source = SourceFile("t", '<r>\n  <link name="a${x is 1}" b="${x is 1}"/>\n</r>')
+    assert where(expression_position(Pos(source, 2, 3), "${x is 1}")) == (2, 16, 24)
+
+
+def test_expression_position_of_a_text_is_before_its_end() -> None:
+    source = SourceFile("t", '<r><a>${x is 1}</a><b>${x is 1}</b></r>')
+    # a text's position is where it ends: here, the '<' of `</b>`
+    assert where(expression_position(Pos(source, 1, 32), "${x is 1}")) == (1, 23, 31)
+
+
+def test_expression_position_of_a_property_defined_earlier() -> None:
+    source = SourceFile("t", '<r>\n<p value="${1 is 1}"/>\n<link name="${v}"/>\n</r>')
+    assert where(expression_position(Pos(source, 3, 1), "${1 is 1}")) == (2, 11, 19)
+
+
+def test_expression_position_defined_later_in_the_file() -> None:
+    source = SourceFile("t", '<r>\n<link name="${v}"/>\n<p value="${1 is 1}"/>\n</r>')
+    assert where(expression_position(Pos(source, 2, 1), "${1 is 1}")) == (3, 11, 19)
+
+
+def test_expression_position_not_in_the_file_is_pos() -> None:
+    source = SourceFile("t", '<r><link name="${v}"/></r>')
+    pos = Pos(source, 1, 4)
+    assert expression_position(pos, "${1 is 1}") is pos
+    assert expression_position(None, "${1 is 1}") is None
+    unfiled = Pos(None, 1, 1)
+    assert expression_position(unfiled, "${1 is 1}") is unfiled

@@ -28,7 +28,7 @@ def general_tree(text: str) -> tuple[str, bool]:
         # is tested
         warnings.simplefilter("ignore", SyntaxWarning)
         warnings.simplefilter("ignore", DeprecationWarning)
-        body, rewriter = checked_tree(text, text)
+        body, rewriter, _ = checked_tree(text, text)
     return ast.dump(body), rewriter.guarded
 
 
@@ -207,7 +207,7 @@ def test_is_constant_agrees_with_the_general_compiler(text: str) -> None:
     "1.real", "1..real", "1if a else 2", "a b", "a +", "* a", "(a", "a)", "a\n+ b", "a\r+b",
     "a\x0c+b", "é + 1", "'é'", "[a]", "a, b", "(a, b)", "{a}", "1e-3e", "-", "a ++", "a[1:2]",
     "a[b, c]", "a[]", "f(,)", "f(a b)", "f(a=1, 2)", "f(a=)", "f(1=2)", "f(a.b=1)", "f(*a)", "f(**a)", "1[0]", "'ab'[0]",
-    "(1)[0]", "'a\\'b'", "'a\\n'", "'abc", "b'x'", "f'{a}'", "r'x'", "'a' 'b'", "'''a'''",
+    "(1)[0]", "1(0)", "'ab'(x)", "(2.5)(1)", "-1(2)", "'a\\'b'", "'a\\n'", "'abc", "b'x'", "f'{a}'", "r'x'", "'a' 'b'", "'''a'''",
     "lambda: 1", "[x for x in a]", "a.if", "a.", "a.1", "x" * (MAX_LENGTH + 1),
 ])
 def test_anything_else_is_left_to_the_general_compiler(text: str) -> None:
