@@ -166,14 +166,16 @@ class Context:
         """Report what Python's compiler warned about an expression (compiled.Compiled.warnings)
         once per run and place: where it is `written` in the file (`${1 is 1}`), or here (None:
         not written in an XML file, a YAML unit's expression)."""
-        key = (compiled, self.here)
-        if key in self.warned or self.verbosity == 0:
+        if self.verbosity == 0:
             return
-        self.warned.add(key)
         pos = self.here
         if written is not None:
             from .locate import expression_position   # only when there is something to report
             pos = expression_position(pos, written)
+        key = (compiled, pos)   # a place: a macro's body, whatever calls it
+        if key in self.warned:
+            return
+        self.warned.add(key)
         for message in compiled.warnings:
             self.report(Diagnostic("warning", message, pos, self.frame,
                                    notes=[f"when compiling expression '{compiled.source}'"]))

@@ -198,6 +198,15 @@ def test_compiler_warnings_are_silenced_by_verbosity_zero() -> None:
     assert seen == []
 
 
+def test_compiler_warning_of_a_default_is_reported_once() -> None:
+    """A parameter's default is evaluated where the macro is defined and where it is called:
+    one place in the file, one warning."""
+    text = robot('\n<xacro:macro name="m" params="a:=${3 is 3}"><link name="l${a}"/></xacro:macro>\n'
+                 '<xacro:m/><xacro:m/>\n')
+    result = expand_string(text, "d.xacro")
+    assert compiler_warnings(result) == [(2, 34, 42, IS_LITERAL, ["when compiling expression '3 is 3'"])]
+
+
 def test_compiler_warning_of_a_property_points_at_its_value() -> None:
     text = robot('\n<xacro:property name="p" value="${2 is 2}"/>\n<link name="${p}"/>\n')
     [warning] = expand_string(text, "p.xacro").diagnostics
