@@ -13,6 +13,7 @@ from __future__ import annotations
 
 # The C module behind `ast`: the same node classes, without ast.py's start-up cost
 import _ast as ast
+import _thread
 import types
 import warnings
 
@@ -70,12 +71,17 @@ def compile_checked(source: str, text: str) -> Compiled:
     return Compiled(text, lambda_code, True, rewriter.stores, warnings=warned + more)
 
 
+# catch_warnings swaps the process's filters: two at once in two threads could leave ours
+# installed, so our compiles take turns (each expression is compiled once per process)
+_COMPILING = _thread.allocate_lock()
+
+
 def _compile(source: Any, flags: int = 0) -> tuple[Any, tuple[str, ...]]:
     """compile() in "eval" mode, and the messages of the SyntaxWarnings it gave (`1 is 1`),
     kept for the run to report at the expression's place instead of Python printing
     `<expression>:1: SyntaxWarning: ...`. (Other warnings, such as 3.11's DeprecationWarning
     for an invalid escape, are dropped: Python does not show them by default either.)"""
-    with warnings.catch_warnings(record=True) as caught:
+    with _COMPILING, warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")   # every one, even under -W error or seen before
         result = compile(source, "<expression>", "eval", flags)
     return result, tuple(str(w.message) for w in caught if issubclass(w.category, SyntaxWarning))

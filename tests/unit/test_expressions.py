@@ -494,3 +494,21 @@ def test_a_compiled_warning_is_kept_for_the_guarded_lambda_too() -> None:
     compiled = compile_checked("f(x) is 2", "f(x) is 2")
     assert compiled.guarded
     assert compiled.warnings == ('"is" with a literal. Did you mean "=="?',)
+
+
+def test_compiles_take_turns_and_leave_the_warning_filters_as_they_were(monkeypatch: pytest.MonkeyPatch) -> None:
+    """catch_warnings swaps the process's filters: each compile holds the lock while they are
+    swapped, so two threads cannot leave ours installed."""
+    import builtins
+
+    import xacrokit.rewrite as rewrite
+    before = list(warnings.filters)
+    held: list[bool] = []
+
+    def spy(*args: Any) -> Any:
+        held.append(rewrite._COMPILING.locked())
+        return builtins.compile(*args)
+    monkeypatch.setattr(rewrite, "compile", spy, raising=False)
+    assert compile_checked("y is 1000", "y is 1000").warnings
+    assert held == [True, True]   # the parse and the compile
+    assert warnings.filters == before
