@@ -11,7 +11,10 @@ from __future__ import annotations
 import os
 import sys
 import xml.dom.minidom as minidom
-from typing import Any, Mapping
+
+TYPE_CHECKING = False   # typing is not imported at run time: `import xacro` would cost ~9 ms more
+if TYPE_CHECKING:
+    from typing import Any, Mapping
 
 from xacrokit.api import expand_file
 from xacrokit.context import Context, Options

@@ -10,6 +10,7 @@ import io
 import json
 import os
 import subprocess
+import sys
 import threading
 import xml.dom.minidom
 from pathlib import Path
@@ -655,3 +656,21 @@ def test_module_api_names() -> None:
     for name in ("process_file", "process_doc", "process", "parse", "main", "XacroException"):
         assert callable(getattr(xacro, name)), name
     assert os.path.realpath(xacro.__file__).startswith(str(ROOT / "src" / "xacro"))
+
+
+# what `import xacro` plus one process_file must not import (minidom itself is needed: the
+# documents are minidom documents): each costs every script and launch file that imports it
+IMPORT_FREE = ["typing", "re", "argparse", "tempfile", "threading", "yaml", "functools", "collections"]
+
+
+def test_import_xacro_and_process_a_file_stays_light(tmp_path: Path) -> None:
+    (tmp_path / "r.xacro").write_text('<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">'
+                                      '<xacro:property name="w" value="2"/><link name="l${w}"/></robot>')
+    code = ("import sys, xacro\n"
+            "text = xacro.process_file('r.xacro').toprettyxml(indent='  ')\n"
+            "assert '<link name=\"l2\"/>' in text, text\n"
+            f"print([m for m in {IMPORT_FREE!r} if m in sys.modules])\n")
+    result = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=clean_env(),
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == "[]\n"
