@@ -15,8 +15,10 @@ def __getattr__(name: str) -> object:
     module = _EXPORTS.get(name)
     if module is None:
         raise AttributeError(f"module 'xacrokit' has no attribute '{name}'")
-    import importlib
-    return getattr(importlib.import_module(f"xacrokit.{module}"), name)
+    # __import__, not importlib.import_module: the importlib package imports `warnings`
+    import sys
+    __import__(f"xacrokit.{module}")
+    return getattr(sys.modules[f"xacrokit.{module}"], name)
 
 
 def __dir__() -> list[str]:

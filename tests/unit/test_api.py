@@ -443,3 +443,30 @@ def test_evaluated_attributes_count_toward_the_output_limit_as_they_are_made() -
         expand_string(text, "r.xacro", max_output_bytes=1000)
     assert info.value.message == "the output is larger than 1000 bytes (--max-output-bytes)"
     assert (info.value.file, info.value.line) == ("r.xacro", 6)
+
+
+# -- the package's lazy exports ----------------------------------------------------------------------
+
+def test_the_package_exports_the_api_lazily() -> None:
+    import xacrokit
+    assert sorted(dir(xacrokit)) == sorted(xacrokit.__all__)
+    for name in xacrokit.__all__:
+        assert getattr(xacrokit, name) is not None
+    assert xacrokit.process_file is process_file and xacrokit.XacroError is XacroError
+    with pytest.raises(AttributeError, match="no attribute 'nothing'"):
+        xacrokit.nothing   # noqa: B018
+
+
+def test_using_the_package_imports_nothing_heavy(tmp_path: Path) -> None:
+    """`import xacrokit; xacrokit.process_file(...)` (what a script does) imports neither
+    importlib (and with it warnings) nor typing, re and the like."""
+    import subprocess
+    (tmp_path / "r.xacro").write_text(robot('<link name="l${1+1}"/>'))
+    heavy = ["importlib", "warnings", "typing", "re", "functools", "collections", "threading"]
+    code = ("import sys, xacrokit\n"
+            "assert '<link name=\"l2\"/>' in xacrokit.process_file('r.xacro')\n"
+            f"print([m for m in {heavy!r} if m in sys.modules])\n")
+    result = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True,
+                            text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == "[]\n"
