@@ -30,6 +30,7 @@ if TYPE_CHECKING:
 
 
 MAX_DIAGNOSTICS = 10_000
+MAX_WARNING_SEARCHES = 1_000   # per run: where a compiler warning's expression is written
 
 
 class Options:
@@ -113,7 +114,11 @@ class Context:
         self.floors: dict[int, list[int]] = {}
         self.diagnostics = 0
         self.diagnostic_chars = 0
-        self.warned: set[tuple] = set()   # (compiled expression, place) of the warnings reported
+        # the compiler warnings of expressions (expression_warnings): (compiled, here) met,
+        # the places each compiled expression was reported at, and the searches for places made
+        self.warned_here: set[tuple] = set()
+        self.warned_at: dict[Any, set[Pos | None]] = {}
+        self.warning_searches = 0
         self.empty_builtins: dict[str, Any] = {}   # every scope's __builtins__ (one per run)
         self.file_identities: dict[str, Any] = {}   # include name -> Expander.file_identity
         self.statuses: dict[str, os.stat_result | None] = {}   # path -> Context.status
@@ -165,17 +170,30 @@ class Context:
     def expression_warnings(self, compiled: Any, written: str | None) -> None:
         """Report what Python's compiler warned about an expression (compiled.Compiled.warnings)
         once per run and place: where it is `written` in the file (`${1 is 1}`), or here (None:
-        not written in an XML file, a YAML unit's expression)."""
+        not written in an XML file, a YAML unit's expression). The same expression evaluated
+        here again costs a lookup. Looking for where it is written is a text search, so a run
+        makes at most MAX_WARNING_SEARCHES; after them, an expression not reported yet is
+        reported here, and one reported already is not again."""
         if self.verbosity == 0:
             return
+        here = (compiled, self.here)
+        if here in self.warned_here:
+            return
+        self.warned_here.add(here)
+        places = self.warned_at.get(compiled)
         pos = self.here
-        if written is not None:
+        if self.warning_searches >= MAX_WARNING_SEARCHES:
+            if places:
+                return
+        elif written is not None:
+            self.warning_searches += 1
             from .locate import expression_position   # only when there is something to report
             pos = expression_position(pos, written)
-        key = (compiled, pos)   # a place: a macro's body, whatever calls it
-        if key in self.warned:
+        if places is None:
+            places = self.warned_at[compiled] = set()
+        if pos in places:   # a place in the file: a macro's body, whatever calls it
             return
-        self.warned.add(key)
+        places.add(pos)
         for message in compiled.warnings:
             self.report(Diagnostic("warning", message, pos, self.frame,
                                    notes=[f"when compiling expression '{compiled.source}'"]))

@@ -148,21 +148,31 @@ def text_position(node: Any, span: tuple[int, int | None] | None = None,
                  min(begin + length - 1, len(source.text)) if length else None)
 
 
+# how far expression_position looks from where it starts (a hostile file's huge tags and texts
+# cost no more than this per search)
+SEARCH_WINDOW = 64 * 1024
+
+
 def expression_position(pos: Pos | None, written: str) -> Pos | None:
     """Where the expression `written` (as in the file, `${...}`) is, near `pos`: in the tag
     that starts there (an element's position), else the nearest before it (a text's position
-    is where it ends; a property's value is defined earlier), else the nearest after it;
-    `pos` itself when its file does not hold it as written (entities, another file)."""
+    is where it ends; a property's value is defined earlier), else the nearest after it, each
+    within SEARCH_WINDOW characters; `pos` itself when it is not found so (entities in the
+    file's text, another file, too far)."""
     if pos is None or pos.file is None:
         return pos
     source = pos.file
     text = source.text
     at = source.offset(pos.line, pos.col)
-    found = text.find(written, at, tag_end(text, at)) if text.startswith("<", at) else -1
+    found = -1
+    if text.startswith("<", at):
+        window = text[at: at + SEARCH_WINDOW]
+        found = window.find(written, 0, tag_end(window, 0))
+        found = found + at if found >= 0 else -1
     if found < 0:
-        found = text.rfind(written, 0, at)
+        found = text.rfind(written, max(0, at - SEARCH_WINDOW), at)
     if found < 0:
-        found = text.find(written, at)
+        found = text.find(written, at, at + SEARCH_WINDOW)
     if found < 0:
         return pos
     return _span(source, found, found + len(written) - 1)

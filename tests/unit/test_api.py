@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 import math
 import os
 import sys
@@ -205,6 +206,27 @@ def test_compiler_warning_of_a_default_is_reported_once() -> None:
                  '<xacro:m/><xacro:m/>\n')
     result = expand_string(text, "d.xacro")
     assert compiler_warnings(result) == [(2, 34, 42, IS_LITERAL, ["when compiling expression '3 is 3'"])]
+
+
+def test_looking_for_where_a_warned_expression_is_written_is_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A default evaluated at 1,500 call sites is looked for at most MAX_WARNING_SEARCHES
+    times (each look is a text search: unbounded, a hostile file could make them quadratic),
+    and reported once, at its place."""
+    import xacrokit.context as context
+    import xacrokit.locate as locate
+    searches: list[int] = []
+    real = locate.expression_position
+
+    def counted(*args: Any) -> Any:
+        searches.append(1)
+        return real(*args)
+    monkeypatch.setattr(locate, "expression_position", counted)
+    text = robot('\n<xacro:macro name="m" params="a:=${4 is 4}"><l v="${a}"/></xacro:macro>\n'
+                 + "<xacro:m/>\n" * 1500)
+    result = expand_string(text, "d.xacro")
+    assert len(searches) == context.MAX_WARNING_SEARCHES
+    assert [(d.pos.line, d.pos.col) for d in result.diagnostics] == [(2, 34)]
+    assert result.text.count('<l v="True"/>') == 1500
 
 
 def test_compiler_warning_of_a_property_points_at_its_value() -> None:

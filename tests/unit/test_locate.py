@@ -266,3 +266,17 @@ def test_expression_position_not_in_the_file_is_pos() -> None:
     assert expression_position(None, "${1 is 1}") is None
     unfiled = Pos(None, 1, 1)
     assert expression_position(unfiled, "${1 is 1}") is unfiled
+
+
+def test_expression_position_looks_only_within_its_window() -> None:
+    """Each search is bounded (a hostile file's huge tags and texts cost no more)."""
+    from xacrokit.locate import SEARCH_WINDOW
+    far = "x" * SEARCH_WINDOW
+    source = SourceFile("t", f'<r>\n<p v="${{1 is 1}}"/><!--{far}-->\n<u/>\n</r>')
+    use = Pos(source, 3, 1)
+    assert expression_position(use, "${1 is 1}") is use
+    huge = SourceFile("t", f'<r>\n<a pad="{far}" v="${{1 is 1}}"/>\n</r>')
+    tag = Pos(huge, 2, 1)
+    assert expression_position(tag, "${1 is 1}") is tag
+    near = SourceFile("t", f'<r>\n<a pad="{far[:100]}" v="${{1 is 1}}"/>\n</r>')
+    assert where(expression_position(Pos(near, 2, 1), "${1 is 1}"))[:2] == (2, 114)
