@@ -247,8 +247,17 @@ class Context:
 
     def trace(self, scope: Scope, action: str, key: str, value: Any) -> None:
         if self.verbosity > 3 or (self.verbosity > 2 and type(scope.parent) is not Scope):
-            where = self.filestack[-1] if self.filestack else None
-            self.reporter(Diagnostic("trace", f"{' ' * scope.depth}{action} {key}: {value} ({where})"))
+            self._trace_line(scope.depth, action, key, value)
+
+    def trace_global(self, action: str, key: str, value: Any) -> None:
+        """A name of python.*, math.* or xacro.* read (namespace.TracedNamespace): logged from
+        --verbosity 3 on, as a top-level name."""
+        if self.verbosity > 2:
+            self._trace_line(0, action, key, value)
+
+    def _trace_line(self, depth: int, action: str, key: str, value: Any) -> None:
+        where = self.filestack[-1] if self.filestack else None
+        self.reporter(Diagnostic("trace", f"{' ' * depth}{action} {key}: {value} ({where})"))
 
     # -- files ------------------------------------------------------------------------------
 

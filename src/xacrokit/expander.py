@@ -333,6 +333,8 @@ class Expander:
             macro = Macro(name)
         macro.define(node, params, ctx.current_file())
         macros.set_raw(name, macro)
+        if ctx.tracing:   # the reference logs a macro's definition as it logs a property's
+            ctx.trace(macros, "set", name, macro)
         self.finish(marker, container.children)
 
     def arg(self, node: Element, container: Element, macros: Scope, symbols: Scope,
@@ -418,6 +420,8 @@ class Expander:
             ns_name = str(self.evaluate(node, "ns", namespace, symbols))
             ns_macros = Scope({}, ctx, namespace=True)
             macros.set_raw(ns_name, ns_macros)
+            if ctx.tracing:   # the reference logs both of the namespace's tables
+                ctx.trace(macros, "set", ns_name, ns_macros)
             ns_symbols = Scope(symbols, ctx, namespace=True)
             symbols.define(ns_name, ns_symbols, lazy=True)
         is_optional = boolean(optional, None)
@@ -561,6 +565,8 @@ class Expander:
                      hint=f"macro '{name}' takes {sum(p[0] == '*' for p in macro.params)} "
                           f"block(s): {macro.signature()}")
             local_symbols.set_raw(param, blocks[used])
+            if ctx.tracing:   # as the reference logs it
+                ctx.trace(local_symbols, "set", param, blocks[used])
             used += 1
         if used < len(blocks):
             fail(f'Unused block "{blocks[used].tag}"', blocks[used].pos or node.pos, stack=frame,

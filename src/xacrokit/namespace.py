@@ -36,6 +36,20 @@ class Namespace(dict):
         return f"<namespace with {len(self)} names>"
 
 
+class TracedNamespace(Namespace):
+    """A Namespace whose names are logged as they are read, as the reference logs `use pi` for
+    `math.pi` at --verbosity 3 and 4 (a run that traces makes its namespaces of this kind)."""
+
+    def __init__(self, names: dict[str, Any], host: Host) -> None:
+        super().__init__(names)
+        self.host = host
+
+    def xacro_attribute(self, name: str) -> Any:
+        value = Namespace.xacro_attribute(self, name)
+        self.host.trace_global("use", name, value)
+        return value
+
+
 if TYPE_CHECKING:
     from typing import Protocol
 
@@ -45,7 +59,10 @@ if TYPE_CHECKING:
         args: dict[str, str]
         max_collection: int
 
+        tracing: bool
+
         def warn(self, message: str) -> None: ...
+        def trace_global(self, action: str, key: str, value: Any) -> None: ...
         def arg_value(self, name: str) -> str: ...
         def user_message(self, severity: str, parts: tuple[Any, ...], location: bool) -> None: ...
         def text(self, value: Any) -> str: ...
@@ -146,10 +163,13 @@ def _run_symbols(host: Host) -> tuple[dict[str, Any], list[Callable[..., Any]]]:
                                f"{host.max_collection} (--max-collection)")
         return span
 
-    python = Namespace(shared_python)
+    def namespace(names: dict[str, Any]) -> Namespace:
+        return TracedNamespace(names, host) if host.tracing else Namespace(names)
+
+    python = namespace(shared_python)
     python["range"] = ours(checked_range)
     python["sorted"] = sorted
-    symbols: dict[str, Any] = {"python": python, "math": Namespace(shared_math)}
+    symbols: dict[str, Any] = {"python": python, "math": namespace(shared_math)}
     symbols["sorted"] = deprecated(sorted, "sorted", "python")
     symbols["sorted"].xacro_key_caller = True   # it calls key= itself: the sandbox guards that
     symbols["range"] = deprecated(checked_range, "range", "python")
@@ -178,11 +198,11 @@ def _run_symbols(host: Host) -> tuple[dict[str, Any], list[Callable[..., Any]]]:
     def abs_filename(spec: Any) -> str:
         return host.abs_filename(spec)
 
-    xacro = Namespace(
+    xacro = namespace(dict(
         load_yaml=ours(load_yaml), abs_filename=ours(abs_filename), dotify=YamlDict,
         arg=ours(arg), message=message_function("message", False),
         warning=message_function("warning", True), error=message_function("error", True),
-        print_location=ours(print_location), fatal=ours(fatal), tokenize=_TOKENIZE)
+        print_location=ours(print_location), fatal=ours(fatal), tokenize=_TOKENIZE))
     symbols["xacro"] = xacro
     for name in ("load_yaml", "abs_filename", "dotify"):
         symbols[name] = deprecated(xacro[name], name, "xacro")

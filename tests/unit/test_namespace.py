@@ -38,9 +38,14 @@ class FakeHost:
         self.messages: list[tuple[str, tuple[Any, ...], bool]] = []
         self.locations = 0
         self.yaml_files: list[str] = []
+        self.tracing = False
+        self.traced: list[tuple[str, str, Any]] = []
 
     def warn(self, message: str) -> None:
         self.warnings.append(message)
+
+    def trace_global(self, action: str, key: str, value: Any) -> None:
+        self.traced.append((action, key, value))
 
     def text(self, value: Any) -> str:
         return value if isinstance(value, str) else str(value)
@@ -338,3 +343,25 @@ def test_each_runs_globals_are_a_fresh_dict() -> None:
     first, second = run_globals(), run_globals()
     first["extra"] = 1
     assert first is not second and "extra" not in second
+
+
+def test_a_tracing_run_logs_the_names_its_namespaces_give() -> None:
+    """--verbosity 3 and 4: the reference logs `use pi` for `math.pi` (and so for python.* and
+    xacro.*); a run that does not trace makes plain namespaces, which log nothing."""
+    from xacrokit.namespace import TracedNamespace
+    host = FakeHost()
+    host.tracing = True
+    symbols, _ = globals_and_callables(host)
+    assert all(type(symbols[ns]) is TracedNamespace for ns in ("python", "math", "xacro"))
+    assert symbols["math"].xacro_attribute("pi") == math.pi
+    assert symbols["python"].xacro_attribute("abs") is abs
+    load = symbols["xacro"].xacro_attribute("load_yaml")
+    assert host.traced == [("use", "pi", math.pi), ("use", "abs", abs), ("use", "load_yaml", load)]
+    with pytest.raises(NameError):
+        symbols["math"].xacro_attribute("nothing")
+    assert len(host.traced) == 3
+    quiet = FakeHost()
+    plain, _ = globals_and_callables(quiet)
+    assert all(type(plain[ns]) is Namespace for ns in ("python", "math", "xacro"))
+    plain["math"].xacro_attribute("pi")
+    assert quiet.traced == []
