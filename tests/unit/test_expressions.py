@@ -469,6 +469,7 @@ def test_anything_named_called_or_guarded_is_not_constant(source: str) -> None:
     ("x is 1", '"is" with a literal. Did you mean "=="?'),
     ("x is not 1.5", '"is not" with a literal. Did you mean "!="?'),
     ("[1, 2][1, 2]", "list indices must be integers or slices, not tuple; perhaps you missed a comma?"),
+    ("1if x else 2", "invalid decimal literal"),   # from Python's parser, not its compiler
 ])
 def test_compiler_warnings_are_kept_not_printed(source: str, message: str) -> None:
     """What Python's compiler warns about goes on the Compiled (for the run to report at the
