@@ -468,6 +468,8 @@ class Expander:
                  stack=ctx.frame)
         if "*" in pattern or "[" in pattern or "?" in pattern:   # a glob pattern
             import glob
+            if ctx.guard is not None:
+                self._check_pattern(pattern, node)
             names = sorted(glob.glob(pattern))
             if ctx.options.record is not None:
                 ctx.options.record.globs[pattern] = names
@@ -481,6 +483,22 @@ class Expander:
             names = [pattern]
         ctx.deps.extend(names)
         return names
+
+    def _check_pattern(self, pattern: str, node: Element) -> None:
+        """In untrusted mode, a glob may list only the allowed folders, decided from the
+        pattern before anything is listed: whether it is refused never depends on what exists
+        outside them. Its folder (the part before the first wildcard) must be allowed, and no
+        `..` may follow a wildcard. (A match through a link inside an allowed folder that
+        leads outside is refused after the listing, see include_files.)"""
+        parts = pattern.split(os.sep)
+        fixed = 0
+        while fixed < len(parts) and not any(c in parts[fixed] for c in "*?["):
+            fixed += 1
+        folder = os.sep.join(parts[:fixed]) or (os.sep if pattern.startswith(os.sep) else os.curdir)
+        if ".." in parts[fixed:] or not self.ctx.guard.allows(self.ctx.open_path(folder)):
+            fail(f"the include pattern '{pattern}' reaches outside the allowed folders "
+                 "(untrusted mode)", self.at(node, "filename"), stack=self.ctx.frame,
+                 hint="add the folder with --allow-dir DIR if it is meant")
 
     def _check_cycle(self, filename: str, node: Element) -> None:
         ctx = self.ctx
