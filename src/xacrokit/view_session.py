@@ -14,6 +14,9 @@ from .errors import Diagnostic, InternalError, XacroError, excerpt
 from .packages import PackageResolver, enclosing_package, package_name
 
 PACKAGE_URL = re.compile(r"package://([^/\s\"'<>]+)/")
+MESH_FILE = re.compile(r"<mesh\b[^>]*?\bfilename=\"([^\"]*)\"")
+# more meshes than this are not watched (each watched file is stat'ed at every poll)
+MAX_WATCHED_MESHES = 1000
 Fingerprint = tuple[int, int, int] | None   # (mtime_ns, size, inode); None when missing
 Log = Callable[[str], None]
 
@@ -47,6 +50,7 @@ class Model:
     urdf: str
     name: str
     deps: list[str]
+    meshes: list[str]          # the local files of its meshes, watched too (mesh_files)
     folders: dict[str, str]    # package name -> folder meshes may be served from
     unresolved: dict[str, str]  # package name -> why it could not be resolved
     warnings: list[str]
@@ -128,6 +132,30 @@ def mesh_folders(urdf: str, resolver: PackageResolver, input_file: str) -> tuple
     return folders, unresolved
 
 
+def mesh_files(urdf: str, folders: Mapping[str, str], input_file: str) -> list[str]:
+    """The local files of the model's meshes, as the page asks for them: `package://NAME/REL`
+    in NAME's folder, `file://PATH` as it is, a relative path from the input file's folder
+    (other schemes are not local). Watched, so replacing a mesh reloads the model; at most
+    MAX_WATCHED_MESHES of them."""
+    import html   # only for a preview
+    found: list[str] = []
+    for url in dict.fromkeys(html.unescape(u) for u in MESH_FILE.findall(urdf)):
+        path = None
+        if url.startswith("package://"):
+            name, _, rest = url[len("package://"):].partition("/")
+            if name in folders and rest:
+                path = os.path.join(folders[name], rest)
+        elif url.startswith("file://"):
+            path = url[len("file://"):]
+        elif url and "://" not in url:
+            path = os.path.join(os.path.dirname(input_file), url)
+        if path is not None:
+            found.append(os.path.normpath(path))
+            if len(found) == MAX_WATCHED_MESHES:
+                break
+    return found
+
+
 def robot_name(urdf: str) -> str:
     found = re.search(r"<robot\b[^>]*\bname=\"([^\"]*)\"", urdf)
     return found.group(1) if found else ""
@@ -145,6 +173,7 @@ class Preview:
         self._model: Model | None = None
         self._error: dict[str, Any] | None = None
         self._files: dict[str, tuple[Fingerprint, str | None]] = {}
+        self._meshes: set[str] = set()   # watched files whose content is not hashed (see _watch)
         self._closed = False
 
     # -- expansion -----------------------------------------------------------------------------
@@ -174,13 +203,14 @@ class Preview:
     def _succeeded(self, result: Any, urdf: str, warnings: list[str], started: int) -> None:
         folders, unresolved = mesh_folders(urdf, result.context.resolver, self.input_file)
         deps = [self.source.absolute(d) for d in result.deps]
+        meshes = mesh_files(urdf, folders, self.input_file)
         checks = run_checks(result)
         with self._changed:
             self._version += 1
-            self._model = Model(self._version, urdf, robot_name(urdf), deps, folders, unresolved,
-                                warnings, checks)
+            self._model = Model(self._version, urdf, robot_name(urdf), deps, meshes, folders,
+                                unresolved, warnings, checks)
             self._error = None
-            self._watch([self.input_file, *deps], started)
+            self._watch([self.input_file, *deps], started, meshes)
             self._changed.notify_all()
         found = checks.get("findings")
         self._log(f"loaded {self.source.input}: {len(deps) + 1} file(s) watched"
@@ -193,7 +223,8 @@ class Preview:
             self._version += 1
             self._error = report
             known = self._model.deps if self._model else []
-            self._watch([self.input_file, *known, *extra], started)
+            self._watch([self.input_file, *known, *extra], started,
+                        self._model.meshes if self._model else [])
             self._changed.notify_all()
         self._log(report["text"])
 
@@ -237,11 +268,14 @@ class Preview:
 
     # -- watching ------------------------------------------------------------------------------
 
-    def _watch(self, paths: list[str], started: int) -> None:
-        """Watch exactly these files from now on (called with the lock held)."""
+    def _watch(self, paths: list[str], started: int, meshes: list[str] = ()) -> None:
+        """Watch exactly these files from now on (called with the lock held): the sources by
+        their content (a file saved unchanged reloads nothing), the `meshes` by their
+        fingerprint alone (hashing every mesh at every reload would cost more than it saves)."""
         files: dict[str, tuple[Fingerprint, str | None]] = {}
         now = time.time_ns()
-        for path in dict.fromkeys(paths):
+        sources = dict.fromkeys(paths)
+        for path in (*sources, *(m for m in dict.fromkeys(meshes) if m not in sources)):
             known = self._files.get(path)
             current = fingerprint(path)
             if known is not None and known[0] == current:
@@ -249,17 +283,25 @@ class Preview:
             elif current is not None and started <= current[0] <= now:
                 files[path] = (None, None)   # written while we expanded: look again next poll
             else:
-                files[path] = (current, digest(path))
+                files[path] = (current, digest(path) if path in sources else None)
         self._files = files
+        self._meshes = set(files).difference(sources)
 
     def poll(self) -> bool:
         """Re-expand if a watched file's content changed since the last look; True if it did."""
         with self._changed:
             files = dict(self._files)
+            meshes = self._meshes
         changed = False
         for path, (seen, content) in files.items():
             current = fingerprint(path)
             if current == seen:
+                continue
+            if path in meshes:   # replaced, touched or removed: its fingerprint is all we keep
+                with self._changed:
+                    if path in self._files:
+                        self._files[path] = (current, None)
+                changed = True
                 continue
             now = digest(path)
             with self._changed:

@@ -300,8 +300,9 @@ def test_state_has_the_model(client: Client, gurdy: Path) -> None:
     assert model["urdf"] == xacrokit.expand_file(str(gurdy)).text
     assert model["packages"] == ["gurdy_description"]
     assert sorted(Path(p).name for p in model["deps"]) == ["gurdy.gazebo.xacro", "gurdy_materials.xacro"]
-    assert sorted(Path(p).name for p in state["watching"]) == [
-        "gurdy.gazebo.xacro", "gurdy.urdf.xacro", "gurdy_materials.xacro"]
+    assert sorted(Path(p).name for p in state["watching"]) == [   # the sources and the meshes
+        "gurdy.gazebo.xacro", "gurdy.urdf.xacro", "gurdy_foot.stl", "gurdy_head.stl",
+        "gurdy_lowerleg.stl", "gurdy_materials.xacro", "gurdy_upperleg.stl"]
     assert "checks" in model
 
 

@@ -34,11 +34,44 @@ def preview(gurdy: Path) -> Preview:
     return preview
 
 
-def test_watches_the_input_and_every_file_it_read(preview: Preview, gurdy: Path) -> None:
+MESHES = ("gurdy_foot.stl", "gurdy_head.stl", "gurdy_lowerleg.stl", "gurdy_upperleg.stl")
+
+
+def test_watches_the_input_every_file_it_read_and_its_meshes(preview: Preview, gurdy: Path) -> None:
     watched = set(preview.state()["watching"])
     robot = gurdy.parent
     assert watched == {str(robot / name) for name in ("gurdy.urdf.xacro", "gurdy_materials.xacro",
-                                                     "gurdy.gazebo.xacro")}
+                                                     "gurdy.gazebo.xacro")} | {
+        str(robot.parent / "meshes" / name) for name in MESHES}
+
+
+def test_a_replaced_mesh_reloads_the_model(preview: Preview, gurdy: Path) -> None:
+    """A mesh is watched by its fingerprint: replacing it (even with the same bytes) reloads,
+    so the page fetches the meshes again; the sources still reload only when they change."""
+    mesh = gurdy.parent.parent / "meshes" / "gurdy_head.stl"
+    mesh.write_bytes(mesh.read_bytes())
+    bump_mtime(mesh)
+    assert preview.poll() is True
+    assert preview.state()["version"] == 2
+    assert preview.poll() is False
+    mesh.unlink()   # removed: reloads too (the page shows it missing)
+    assert preview.poll() is True
+    assert preview.state()["version"] == 3
+
+
+def test_mesh_files_resolve_as_the_page_asks_for_them(tmp_path: Path) -> None:
+    from xacrokit.view_session import MAX_WATCHED_MESHES, mesh_files
+    urdf = ('<robot name="r"><link name="a"><visual><geometry>'
+            '<mesh filename="package://pkg/meshes/a.stl" scale="1 1 1"/></geometry></visual>'
+            '<collision><geometry><mesh filename="package://pkg/meshes/a.stl"/></geometry></collision></link>'
+            '<link name="b"><visual><geometry><mesh filename="file:///abs/b.dae"/></geometry></visual></link>'
+            '<link name="c"><visual><geometry><mesh filename="m/c&amp;d.obj"/></geometry></visual></link>'
+            '<link name="d"><visual><geometry><mesh filename="package://unknown/x.stl"/>'
+            '<mesh filename="http://example.com/x.stl"/></geometry></visual></link></robot>')
+    found = mesh_files(urdf, {"pkg": "/p"}, str(tmp_path / "robot.urdf"))
+    assert found == ["/p/meshes/a.stl", "/abs/b.dae", str(tmp_path / "m" / "c&d.obj")]
+    many = "".join(f'<mesh filename="m{i}.stl"/>' for i in range(MAX_WATCHED_MESHES + 5))
+    assert len(mesh_files(many, {}, str(tmp_path / "r.urdf"))) == MAX_WATCHED_MESHES
 
 
 def test_no_change_no_reload(preview: Preview, gurdy: Path) -> None:
