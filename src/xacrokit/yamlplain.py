@@ -233,9 +233,11 @@ def _resolve(text: str) -> Any:
     return text
 
 
-def _number(text: str) -> int | float:
-    """A decimal integer or a simple float; anything else that starts like a number (octal,
-    hex, sexagesimal, underscores, infinities, dates, a signed '.5') is left to PyYAML."""
+def _number(text: str) -> int | float | str:
+    """A decimal integer, a simple float, or digits with an exponent and no '.' (`1e-4`): no
+    YAML 1.1 number, as PyYAML's floats need a '.', so a string. Anything else that starts
+    like a number (octal, hex, sexagesimal, underscores, infinities, dates, a signed '.5') is
+    left to PyYAML."""
     body = text[1:] if text[0] in "+-" else text
     if body.isdigit() and (body == "0" or body[0] != "0"):
         return int(text)
@@ -244,7 +246,10 @@ def _number(text: str) -> int | float:
         if letter in body:
             mantissa, _, exponent = body.partition(letter)
             break
+    digits = exponent[1:] if exponent[:1] in ("+", "-") else exponent
     whole, dot, fraction = mantissa.partition(".")
+    if not dot and whole.isdigit() and digits.isdigit():
+        return text
     if (not dot or not whole.isdigit() or (fraction and not fraction.isdigit())
             or (exponent and (exponent[0] not in "+-" or not exponent[1:].isdigit()))
             or (not exponent and mantissa != body)):

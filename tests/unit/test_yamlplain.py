@@ -81,6 +81,7 @@ def assert_agrees(text: str) -> Any:
     "a: !degrees 90\nb: !radians pi/2  # comment\nc: !millimeters -250\n",
     "base: &b\n  x: 1\nother: *b\nscalar: &s 5\nagain: *s\n",
     "dup: 1\ndup: 2\nkeep: 3\n",
+    "a: 1e5\nb: 1e-4\nc: -2E+3\nd: 01e4\n1e2: key\n",   # no '.': strings to PyYAML, and here
 ])
 def test_reads_what_pyyaml_reads(text: str) -> None:
     """Plain block documents are read, with PyYAML's values, types and key order."""
@@ -92,7 +93,6 @@ def test_reads_what_pyyaml_reads(text: str) -> None:
     "# only a comment\n",
     "just a scalar\n",
     "a: 0x1F\nb: 012\nc: 1_000\nd: 1:30\ne: .5\nf: .inf\n",
-    "a: 1e5\n",                          # a string to PyYAML: left to it all the same
     "a: 2001-12-14\n",
     "a: |\n  block\n",
     "a: >\n  folded\n",
@@ -180,9 +180,9 @@ def test_a_plain_yaml_file_does_not_import_pyyaml(tmp_path: Path) -> None:
 # -- agreement on generated documents ----------------------------------------------------------------
 
 KEYS = ["a", "joint_1", "x.y", "b-c", "path/to", "1", "2.5", "-1", "yes", "on", "null", "True",
-        "0x1", "_k", "K"]
+        "0x1", "_k", "K", "1e5"]
 SCALARS = ["0", "1", "-1", "+1", "-0", "012", "0x1F", "0o7", "1_000", "1.5", "-2.25", "1.", ".5",
-           "-.5", "1e5", "1.0e5", "1.0e+5", "2.5E-3", "1:30", "2001-12-14", ".inf", ".NaN",
+           "-.5", "1e5", "1e-4", "+1E+4", "01e4", "1e", "1e-", "1.0e5", "1.0e+5", "2.5E-3", "1:30", "2001-12-14", ".inf", ".NaN",
            "nan", "yes", "No", "ON", "off", "y", "n", "true", "FALSE", "~", "null", "Null", "",
            "text", "two words", "a#b", "a #b", "a: b", "a:b", "trail:", "-x", "- x", "?x", ":x",
            "x,y", "[x", "x]", "{x", "&anc", "*anc", "!degrees 90", "!radians bad", "!degrees",
