@@ -58,7 +58,6 @@ if TYPE_CHECKING:
 
         args: dict[str, str]
         max_collection: int
-
         tracing: bool
 
         def warn(self, message: str) -> None: ...
