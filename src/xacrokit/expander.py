@@ -490,9 +490,10 @@ class Expander:
         outside them. Its folder (the part before the first wildcard) must be allowed, and no
         `..` may follow a wildcard. (A match through a link inside an allowed folder that
         leads outside is refused after the listing, see include_files.)"""
+        import glob   # include_files has imported it
         parts = pattern.split(os.sep)
         fixed = 0
-        while fixed < len(parts) and not any(c in parts[fixed] for c in "*?["):
+        while fixed < len(parts) and not glob.has_magic(parts[fixed]):   # glob's own test
             fixed += 1
         folder = os.sep.join(parts[:fixed]) or (os.sep if pattern.startswith(os.sep) else os.curdir)
         if ".." in parts[fixed:] or not self.ctx.guard.allows(self.ctx.open_path(folder)):
