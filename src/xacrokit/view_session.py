@@ -222,9 +222,9 @@ class Preview:
         with self._changed:
             self._version += 1
             self._error = report
-            known = self._model.deps if self._model else []
-            self._watch([self.input_file, *known, *extra], started,
-                        self._model.meshes if self._model else [])
+            model = self._model
+            self._watch([self.input_file, *(model.deps if model else []), *extra], started,
+                        model.meshes if model else [])
             self._changed.notify_all()
         self._log(report["text"])
 
@@ -268,7 +268,7 @@ class Preview:
 
     # -- watching ------------------------------------------------------------------------------
 
-    def _watch(self, paths: list[str], started: int, meshes: list[str] = ()) -> None:
+    def _watch(self, paths: list[str], started: int, meshes: list[str]) -> None:
         """Watch exactly these files from now on (called with the lock held): the sources by
         their content (a file saved unchanged reloads nothing), the `meshes` by their
         fingerprint alone (hashing every mesh at every reload would cost more than it saves)."""
