@@ -238,25 +238,20 @@ def test_text_position_of_comment() -> None:
 
 # -- expression_position: where a warned-about expression is written ---------------------------
 
-def test_expression_position_in_the_tag_at_pos() -> None:
-    source = SourceFile("t", '<r>\n  <link name="a${x is 1}" b="${x is 1}"/>\n</r>')
-    assert where(expression_position(Pos(source, 2, 3), "${x is 1}")) == (2, 16, 24)
-
-
-def test_expression_position_of_a_text_is_before_its_end() -> None:
-    source = SourceFile("t", '<r><a>${x is 1}</a><b>${x is 1}</b></r>')
-    # a text's position is where it ends: here, the '<' of `</b>`
-    assert where(expression_position(Pos(source, 1, 32), "${x is 1}")) == (1, 23, 31)
-
-
-def test_expression_position_of_a_property_defined_earlier() -> None:
-    source = SourceFile("t", '<r>\n<p value="${1 is 1}"/>\n<link name="${v}"/>\n</r>')
-    assert where(expression_position(Pos(source, 3, 1), "${1 is 1}")) == (2, 11, 19)
-
-
-def test_expression_position_defined_later_in_the_file() -> None:
-    source = SourceFile("t", '<r>\n<link name="${v}"/>\n<p value="${1 is 1}"/>\n</r>')
-    assert where(expression_position(Pos(source, 2, 1), "${1 is 1}")) == (3, 11, 19)
+@pytest.mark.parametrize("text, line, col, expected", [
+    # in the tag at pos (an element's position)
+    ('<r>\n  <link name="a${x is 1}" b="${x is 1}"/>\n</r>', 2, 3, (2, 16, 24)),
+    # a text's position is where it ends: here, the '<' of `</b>`; it is just before
+    ('<r><a>${x is 1}</a><b>${x is 1}</b></r>', 1, 32, (1, 23, 31)),
+    # a property defined earlier
+    ('<r>\n<p value="${x is 1}"/>\n<link name="${v}"/>\n</r>', 3, 1, (2, 11, 19)),
+    # defined later in the file
+    ('<r>\n<link name="${v}"/>\n<p value="${x is 1}"/>\n</r>', 2, 1, (3, 11, 19)),
+])
+def test_expression_position_finds_where_it_is_written(text: str, line: int, col: int,
+                                                        expected: tuple[int, int, int]) -> None:
+    source = SourceFile("t", text)
+    assert where(expression_position(Pos(source, line, col), "${x is 1}")) == expected
 
 
 def test_expression_position_not_in_the_file_is_pos() -> None:
