@@ -271,6 +271,19 @@ def test_there_are_enough_cases() -> None:
     assert len(CASE_PARAMS) >= 40
 
 
+def fresh_folder(prefix: str, parent: Path | None = None) -> Path:
+    """A new private folder named `prefix` + hex digits. Not tempfile.mkdtemp: its random part
+    may hold '__', and the paths go into the cases' expressions, where '__' is refused
+    (`$(eval)` with @SECRET_DIR@ then fails for the wrong reason, about once in 100 runs)."""
+    while True:
+        folder = Path(parent or tempfile.gettempdir()) / (prefix + secrets.token_hex(6))
+        try:
+            folder.mkdir(mode=0o700)
+            return folder
+        except FileExistsError:
+            continue
+
+
 def run_case(folder: Path, spec: dict, root: Path) -> tuple[Sandbox, set[str], Outcome]:
     box = Sandbox(root)
     box.install(folder, spec)
@@ -293,11 +306,11 @@ def outcomes(request: pytest.FixtureRequest) -> dict:
         callspec = getattr(item, "callspec", None)
         if callspec is not None and "folder" in callspec.params and "spec" in callspec.params:
             selected[callspec.params["folder"]] = callspec.params["spec"]
-    base = Path(tempfile.mkdtemp(prefix="xacrokit-security-"))
+    base = fresh_folder("xacrokit-security-")
 
     def one(entry: tuple[Path, dict]) -> tuple[Path, tuple]:
         folder, spec = entry
-        return folder, run_case(folder, spec, Path(tempfile.mkdtemp(prefix=folder.name + "-", dir=base)))
+        return folder, run_case(folder, spec, fresh_folder(folder.name + "-", base))
 
     results: dict = {}
     try:
