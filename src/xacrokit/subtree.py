@@ -33,7 +33,7 @@ from .memo import memoised
 from .serializer import escape
 
 XACRO = "xacro:"
-HOT = 16           # expansions of a subtree before it is compiled (compiling costs ~20 walks)
+HOT = 16           # expansions of a subtree before it is compiled (compiling costs ~10 walks)
 MAX_NODES = 400    # bigger plain subtrees are left to the walk (bounded code per function)
 MIN_ELEMENTS = 2   # a lone element gains nothing from a function of its own
 
@@ -93,38 +93,48 @@ def _generated(node: Element, handlers: dict[str, Callable[..., None]],
         result, helpers = writer.element(node), []
     writer.finish()
     source = "\n".join([
-        "def _make(K):",
-        f"    ({', '.join(f'k{i}' for i in range(len(writer.constants)))},) = K",
-        *("    " + line for line in helpers),
-        "    def build(x, macros, symbols, ctx):",
+        *helpers,
+        "def build(x, macros, symbols, ctx):",
         # elements (the output frame) and shared static children are made by element() only
-        *([] if written else ["        frame = ctx.frame", "        share = ctx.share_static"]),
-        "        policy = ctx.policy",
-        "        quick_types, quick_int = policy.quick_text_types, policy.quick_int",
-        "        max_out = ctx.options.max_output_bytes",
-        *(["        max_elements = ctx.options.max_elements"] if tags
-          else [f"        ctx.elements += {elements}"]),
-        *("        " + line for line in writer.lines),
-        f"        return {result}",
-        "    return build",
+        *([] if written else ["    frame = ctx.frame", "    share = ctx.share_static"]),
+        *(["    max_elements = ctx.options.max_elements"] if tags
+          else [f"    ctx.elements += {elements}"]),
+        *("    " + line for line in writer.lines),
+        f"    return {result}",
     ])
-    return _factory(source)(tuple(writer.constants))
+    return _factory(source)(writer.constants)
+
+
+_FUNCTION = type(compile_subtree)   # types.FunctionType, without importing types (start-up cost)
 
 
 @memoised(1024)
-def _factory(source: str) -> Callable[[tuple], Callable[..., Element]]:
-    """The compiled `_make` of a generated source. The source depends only on the subtree's
-    shape (its constants are passed in), so subtrees of one shape share one compilation:
-    compiling is ~6 µs per line, the cost of a few dozen walks of the subtree."""
-    namespace: dict[str, Any] = {"Element": Element, "Text": Text, "Written": Written,
-                                 "XacroError": XacroError, "escape": escape,
-                                 "eval_text": eval_text, "evaluate_compiled": evaluate_compiled,
-                                 "reraise": _reraise, "Exception": Exception, "str": str,
-                                 "type": type, "len": len, "int": int, "__builtins__": {}}
+def _factory(source: str) -> Callable[[list], Callable[..., Any]]:
+    """What makes the build function of a subtree from its constants, for a generated source.
+
+    The source depends only on the subtree's shape, so subtrees of one shape share its one
+    compilation: compiling costs about ten walks of the subtree. Each subtree's functions
+    are that code with a namespace of their own, holding its constants (k0, k1, ...) as
+    globals: closure variables would make the compiling half again as long."""
+    template = dict(_NAMESPACE)
     # exec of the source, not of compile()'s code: the first compile() sets up every AST node
     # type, time a command whose expressions are all quick ones (quick.py) never spends otherwise
-    exec(source, namespace)   # noqa: S102 - our own code
-    return namespace["_make"]
+    exec(source, template)   # noqa: S102 - our own code
+    build, write = template["build"].__code__, template.get("write")
+    write = write.__code__ if write is not None else None
+    names: list[str] = []   # k0, k1, ... (_Writer.constant's names): one shape, one count
+
+    def make(constants: list) -> Callable[..., Any]:
+        if len(names) != len(constants):
+            names[:] = [f"k{i}" for i in range(len(constants))]
+        namespace = dict(_NAMESPACE)
+        namespace.update(zip(names, constants))
+        # a copy of the code for each subtree: the interpreter's caches in the code (its
+        # specialisation for the globals) would otherwise miss at every other subtree
+        if write is not None:
+            namespace["write"] = _FUNCTION(write.replace(), namespace)
+        return _FUNCTION(build.replace(), namespace)
+    return make
 
 
 def _size(root: Element) -> tuple[int, int] | None:
@@ -217,12 +227,13 @@ class _Template:
                 literal += piece
                 continue
             if literal:
-                parts.append("{" + writer.constant(literal) + "}")
+                parts.append(writer.constant(literal))
                 literal = ""
-            parts.append("{i}" if kind == "indent" else "{" + piece + "}")
+            parts.append("i" if kind == "indent" else piece)
         if literal:
-            parts.append("{" + writer.constant(literal) + "}")
-        return [f"def write({', '.join(['i', *self.values])}):", f"    return f'{''.join(parts)}'"]
+            parts.append(writer.constant(literal))
+        # a join of names: an f-string of as many parts takes longer to compile
+        return [f"def write({', '.join(['i', *self.values])}):", f"    return ''.join(({', '.join(parts)},))"]
 
     def result(self, writer: _Writer) -> str:
         counted = " + ".join([str(self.counted), *(f"len({v})" for v in self.values)])
@@ -382,36 +393,19 @@ class _Writer:
         self.lines.append(f"    {children}.append({copy})")
 
     def evaluated_attribute(self, node: str, name: str, value: str, pos: str) -> str:
-        """Expander.eval_attributes for one value holding `$`: evaluated, written as text,
-        errors located at the attribute, counted against the output limit."""
+        """Expander.eval_attributes for one value holding `$`, as one call of a helper below
+        (evaluated, written as text, errors located at the attribute, counted against the
+        output limit): the code to compile stays small, and compiling is most of its cost."""
         local = self.name("v")
-        self.lines.append("try:")
         plan = plan_of(value)   # what eval_text would look up (a pure function of the text)
-        if type(plan) is tuple and plan[0].name is not None:
-            # a lone ${name}: the scope's lookup, as interpolate.evaluate_compiled does it
-            compiled, token = self.constant(plan[0]), self.constant(plan[1])
-            self.lines += ["    try:",
-                           f"        {local} = symbols[{self.constant(plan[0].name)}]",
-                           "    except Exception as exc:",
-                           f"        reraise(exc, {compiled}, {token}, symbols)"]
-        elif type(plan) is tuple:   # a lone ${expr}: what eval_text does with its plan
-            self.lines.append(f"    {local} = evaluate_compiled({self.constant(plan[0])}, "
-                              f"{self.constant(plan[1])}, symbols, ctx)")
+        if type(plan) is tuple and plan[0].name is not None:   # a lone ${name}
+            what = f"{self.constant(plan[0].name)}, {self.constant(plan[0])}, {self.constant(plan[1])}"
+        elif type(plan) is tuple:   # a lone ${expr}
+            what = f"None, {self.constant(plan[0])}, {self.constant(plan[1])}"
         else:
-            self.lines.append(f"    {local} = eval_text({self.constant(value)}, symbols, ctx)")
-        self.lines += [
-            f"    kind = type({local})",
-            "    if kind is not str:",
-            f"        if kind in quick_types or (kind is int and -quick_int < {local} < quick_int):",
-            f"            {local} = str({local})",
-            "        else:",
-            f"            {local} = ctx.text({local})",
-            "except XacroError as err:",
-            f"    raise x._locate(err, {node}, {self.constant(name)})",
-            f"ctx.output_chars += len({local})",
-            "if ctx.output_chars > max_out:",
-            f"    ctx.count_output(0, {pos})",
-        ]
+            what = f"None, None, {self.constant(value)}"
+        self.lines.append(f"{local} = evaluated_attribute(x, symbols, ctx, {what}, {node}, "
+                          f"{self.constant(name)}, {pos})")
         return local
 
     def evaluated_text(self, node: Text) -> tuple[str, str]:
@@ -419,14 +413,61 @@ class _Writer:
         local holding it and its position's constant (for the new text node)."""
         local, pos = self.name("t"), self.constant(node.pos)
         self.here(pos)
-        self.lines += [
-            "try:",
-            f"    {local} = ctx.text(ctx.eval_text({self.constant(node.data)}, symbols))",
-            "except XacroError as err:",
-            f"    raise x._locate_text(err, {self.constant(node)})",
-            f"ctx.count_output(len({local}), {pos})",
-        ]
+        self.lines.append(f"{local} = evaluated_text(x, symbols, ctx, {self.constant(node)}, {pos})")
         return local, pos
+
+
+# What the compiled code calls for each value it evaluates: the steps of the walk
+# (Expander.eval_attributes, Expander.expand_children), in the same order.
+
+def evaluated_attribute(x: Any, symbols: Any, ctx: Any, name: str | None, compiled: Any, token: Any,
+                        node: Element, attribute: str, pos: Any) -> str:
+    """An attribute's value as text: a lone ${name} (`name`; the scope's lookup, as
+    evaluate_compiled does it), a lone ${expr} (`compiled` and its `token`: what eval_text does
+    with its plan), or any other text (`token`: eval_text). Written with the policy's quick
+    rule (Policy.text) or Context.text, errors located at the attribute, counted."""
+    try:
+        if name is not None:
+            try:
+                value = symbols[name]
+            except Exception as exc:
+                _reraise(exc, compiled, token, symbols)
+        elif compiled is not None:
+            value = evaluate_compiled(compiled, token, symbols, ctx)
+        else:
+            value = eval_text(token, symbols, ctx)
+        kind = type(value)
+        if kind is not str:
+            policy = ctx.policy
+            if kind in policy.quick_text_types or (kind is int and -policy.quick_int < value < policy.quick_int):
+                value = str(value)
+            else:
+                value = ctx.text(value)
+    except XacroError as err:
+        raise x._locate(err, node, attribute)
+    # Context.count_output, inline: the limit is checked after each value, at its position
+    ctx.output_chars += len(value)
+    if ctx.output_chars > ctx.options.max_output_bytes:
+        ctx.count_output(0, pos)
+    return value
+
+
+def evaluated_text(x: Any, symbols: Any, ctx: Any, node: Text, pos: Any) -> str:
+    """A text node holding `$`: evaluated, written as text, counted; errors located in it."""
+    try:
+        text = ctx.text(ctx.eval_text(node.data, symbols))
+    except XacroError as err:
+        raise x._locate_text(err, node)
+    ctx.count_output(len(text), pos)
+    return text
+
+
+# What generated code sees besides its constants (no builtins but len).
+_NAMESPACE: dict[str, Any] = {
+    "Element": Element, "Text": Text, "Written": Written, "escape": escape, "len": len,
+    "evaluated_attribute": evaluated_attribute, "evaluated_text": evaluated_text,
+    "__builtins__": {},
+}
 
 
 def note_of(node: Element) -> Any:

@@ -88,7 +88,11 @@ def test_subtrees_of_one_shape_share_one_compilation() -> None:
     first = compiled(parsed(f'<r {NS}><a n="k_${{x}}"><b v="1"/></a></r>'))
     second = compiled(parsed(f'<r {NS}><q m="j_${{y}}"><z w="2"/></q></r>'))
     assert isinstance(first, tuple) and isinstance(second, tuple)
-    assert first[0].__code__ is second[0].__code__
+    # one compiled code, copied for each (its interpreter caches are its own), each with its
+    # own constants
+    assert first[0].__code__ == second[0].__code__ and first[0].__code__ is not second[0].__code__
+    assert first[0].__globals__ is not second[0].__globals__
+    assert "k_${x}" in first[0].__globals__.values() and "j_${y}" in second[0].__globals__.values()
 
 
 def test_no_text_of_the_document_becomes_code() -> None:
@@ -170,6 +174,7 @@ PLAIN_ERRORS = [
     '<a><b v="${missing}"/></a>',                 # undefined name in an attribute
     '<a v="${1/0}"><b/></a>',                     # the expression raises
     '<a><b/>text ${nope} text</a>',               # in a text
+    '<a><b v="x ${nope} y"/></a>',                # in a mixed attribute
     '<a><b v="${i + \'s\'}"/></a>',               # a type error
     '<a><b v="${undefined_one}" w="${x.y}"/></a>',
     # a lone name whose lazy property fails when it is looked up
