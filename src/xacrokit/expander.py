@@ -18,7 +18,7 @@ from .expressions import KEYWORDS
 from .locate import attribute_name_position, attribute_position, text_position
 from .macros import Macro
 from .source import Frame, Pos
-from .symbols import Scope, boolean, literal
+from .symbols import Scope, boolean, typed
 from .interpolate import RECENT_PLANS, eval_text, evaluate_compiled
 from . import subtree
 from .subtree import note_of
@@ -246,23 +246,48 @@ class Expander:
     def property(self, node: Element, container: Element, macros: Scope, symbols: Scope,
                  has_next: bool) -> None:
         ctx = self.ctx
-        marker = self.remove_previous_comments(container.children, has_next)
+        out = container.children
+        if has_next and self.marker_before_indentation(out):
+            # what remove_previous_comments and finish do here: the marker goes after the line's
+            # indentation (a property writes nothing), one generation on
+            out[-2] = out[-1]
+            out[-1] = ctx.marker
+            ctx.marker_generation += 1
+            marker = None
+        else:
+            marker = self.remove_previous_comments(out, has_next)
         ctx.here = node.pos
         plain = node.read
         try:
             if type(plain) is tuple:   # a parsed name="..." value="..." tag defined before
-                symbols.define(plain[0], plain[1], lazy=True, where=(node, "value"))
+                symbols.define_typed(plain[0], plain[1], plain[2])
             else:
                 name, value, default, remove, scope, lazy = self.attributes(
                     node, ["name"], ["value", "default", "remove", "scope", "lazy_eval"])
                 self._property(node, symbols, name, value, default, remove, scope, lazy)
                 if node.read is True and len(node.attrs) == 2 and value is not None and "$" not in name:
                     # nothing but a valid name and a value, and a parsed tag's attributes never
-                    # change: next time it is what _property did for it, without the checks
-                    node.read = (name, value)
+                    # change: next time it is what _property did for it, without the checks,
+                    # its value typed already (a pure function of the text)
+                    where = (node, "value")
+                    node.read = (name, typed(value, where), where)
         except XacroError as err:
             raise self._place(err, node.pos)
-        self.finish(marker, container.children)
+        if marker is not None:
+            self.finish(marker, out)
+
+    def marker_before_indentation(self, out: list) -> bool:
+        """Whether `out` ends with the comment-removal marker, then one line's indentation,
+        both above the floor of `out`: there, a xacro tag that writes nothing only moves the
+        marker after the indentation (remove_previous_comments, then finish)."""
+        if len(out) < 2:
+            return False
+        ctx = self.ctx
+        last = out[-1]
+        if out[-2] is not ctx.marker or last.kind != TEXT or not last.data.isspace() or last.data.count("\n") > 1:
+            return False
+        floors = ctx.floors.get(id(out)) if ctx.floors else None
+        return not floors or len(out) - 2 >= floors[-1]
 
     def _property(self, node: Element, table: Scope, name: Any, value: str | None,
                   default: str | None, remove: str | None, scope: str | None,

@@ -214,9 +214,15 @@ class Scope(dict):
         """Store a property as xacro does: literals typed now, other text evaluated on first use."""
         if key in self.root:
             self.host.warn(f"redefining global symbol: {key}")
-        value = literal(value)
-        if lazy and isinstance(value, str):
-            value = Unevaluated(value, where)
+        value = typed(value, where) if lazy else literal(value)
+        self._store(key, value)
+        if self.host is not None and self.host.watching:
+            self.host.on_define(self, key, value, where)
+
+    def define_typed(self, key: str, value: Any, where: Any) -> None:
+        """define(key, text, lazy=True, where) of a text typed before: `value` is typed(text, where)."""
+        if key in self.root:
+            self.host.warn(f"redefining global symbol: {key}")
         self._store(key, value)
         if self.host is not None and self.host.watching:
             self.host.on_define(self, key, value, where)
@@ -283,6 +289,13 @@ class Scope(dict):
     # dict's C methods would bypass lookups; keep the few that make sense for users.
     def get(self, key: str, default: Any = None) -> Any:   # type: ignore[override]
         return self.lookup(key, default)
+
+
+def typed(text: str, where: Any) -> Any:
+    """What define(..., lazy=True) stores for a text: its literal, or the text kept Unevaluated.
+    A pure function of the text (an Unevaluated is never changed), so a parsed tag keeps it."""
+    value = literal(text)
+    return Unevaluated(value, where) if isinstance(value, str) else value
 
 
 _SPACES = " \t\n\v\f\r"   # the ASCII whitespace int() and float() skip around a number

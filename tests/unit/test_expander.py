@@ -172,7 +172,7 @@ def test_what_a_tag_read_is_kept_and_its_warning_and_error_come_every_time() -> 
 
 
 def test_only_a_parsed_tag_with_just_a_plain_name_and_a_value_is_noted_as_plain() -> None:
-    """Element.read: (name, value) for `<xacro:property name="a" value="..."/>` once handled;
+    """Element.read: (name, stored value, where) for `<xacro:property name="a" value="..."/>` once handled;
     any other attribute, or a name with `${}`, keeps the whole handler."""
     from xacrokit import loader
     from xacrokit.source import SourceFile
@@ -181,7 +181,11 @@ def test_only_a_parsed_tag_with_just_a_plain_name_and_a_value_is_noted_as_plain(
                  '<xacro:property name="e"><x/></xacro:property>')
     expand_string(text, "plain-notes.xacro")
     tags = loader.parse_shared(SourceFile("plain-notes.xacro", text)).root.children
-    assert [t.read for t in tags] == [("a", "${1}"), True, True, True, True]
+    notes = [t.read for t in tags]
+    assert notes[1:] == [True, True, True, True]
+    # the name, the value as define() stores it (typed once: a text kept unevaluated), where
+    name, stored, where = notes[0]
+    assert (name, type(stored).__name__, stored.text, where) == ("a", "Unevaluated", "${1}", (tags[0], "value"))
 
 
 def test_a_plain_property_defines_the_same_at_every_use() -> None:
