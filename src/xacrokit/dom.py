@@ -45,8 +45,8 @@ class Element:
         # (build, elements) or None (walked); False for every element made otherwise
         self.build: Any = False
         # the expander's note on a parsed xacro tag: True once its handler found no unknown
-        # attribute on it (Expander.attributes); for a plain property tag, (name, value)
-        # (Expander.property); for a macro call, its CallLayout (Expander.call_layout)
+        # attribute on it (Expander.attributes); for a plain property tag, (name, stored value,
+        # where) (Expander.property); for a macro call, its CallLayout (Expander.call_layout)
         self.read: Any = None
 
     def elements(self) -> list[Element]:
