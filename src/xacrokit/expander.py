@@ -169,6 +169,14 @@ class Expander:
                 if type(build) is int:   # a source element not compiled yet: count its use
                     if build < hot:
                         node.build = build + 1
+                        if build > 1 and ctx.prewrite:   # used twice before: its text ahead, from its plan
+                            # (in `static`: a new local would change this frame's size, see call_macro)
+                            static = node.read
+                            if static is None:
+                                static = node.read = subtree.written_plan(node) or False
+                            if static is not False and ctx.elements + static.elements <= ctx.options.max_elements:
+                                out.append(static.build(self, symbols, ctx))
+                                continue
                     else:   # hot: compiled, if it can be (else None: walked from now on)
                         build = node.build = subtree.compile_subtree(node, handlers, Expander.call_macro,
                                                                      ctx.prewrite) or None

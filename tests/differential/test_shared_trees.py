@@ -28,7 +28,7 @@ from xacrokit.source import Pos
 
 # Element.static, .build and .read are the expander's notes (what the attributes are; how often
 # the subtree was expanded, then its compiled form; whether a xacro tag's attributes were
-# checked), filled in as it goes.
+# checked, or a plain element's written plan), filled in as it goes.
 EXPANDER_NOTES = {"static", "build", "read"}
 
 

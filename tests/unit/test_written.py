@@ -9,7 +9,7 @@ from typing import Any
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from xacrokit import loader, subtree
+from xacrokit import loader, plans, subtree
 from xacrokit.api import expand_string, process_string
 from xacrokit.dom import ELEMENT, WRITTEN, Document, Element, Written
 from xacrokit.errors import XacroError
@@ -28,9 +28,11 @@ def fresh_trees(monkeypatch: pytest.MonkeyPatch) -> None:
 
 
 def document(body: str) -> str:
-    """`body` as a macro's body, called twice (so its subtrees are expanded more than once)."""
+    """`body` as a macro's body, called three times (so its subtrees are expanded more than
+    once, and the third use of each is written by its plan when it is not compiled)."""
     return (f'<robot {NS}><xacro:property name="p" value="0.5"/><xacro:property name="s" value="a&amp;b"/>'
-            f'<xacro:macro name="m" params="i">{body}</xacro:macro><xacro:m i="1"/><xacro:m i="2"/></robot>')
+            f'<xacro:macro name="m" params="i">{body}</xacro:macro><xacro:m i="1"/><xacro:m i="2"/>'
+            f'<xacro:m i="3"/></robot>')
 
 
 def run(text: str, hot: int, written: bool, **settings: Any) -> tuple[str | None, str | None]:
@@ -47,8 +49,11 @@ def run(text: str, hot: int, written: bool, **settings: Any) -> tuple[str | None
 
 
 def same_written_or_walked(text: str, **settings: Any) -> tuple[str | None, str | None]:
+    """Walked as elements; written ahead by compiled code; and by a plan, never compiled
+    (plans.WrittenPlan, from a subtree's third use): all three say the same."""
     walked = run(text, 10**9, written=False, **settings)
     assert run(text, 0, written=True, **settings) == walked
+    assert run(text, 10**9, written=True, **settings) == walked
     return walked
 
 
@@ -83,11 +88,12 @@ def test_the_output_limit_refuses_at_the_same_size_either_way(body: str) -> None
         same_written_or_walked(document(body), max_output_bytes=limit)
 
 
-def test_the_output_limit_counts_a_written_subtree_as_writing_its_elements_would() -> None:
+@pytest.mark.parametrize("hot", [0, 10**9])   # compiled, or its plan
+def test_the_output_limit_counts_a_written_subtree_as_writing_its_elements_would(hot: int) -> None:
     """Serializing one expansion's document under every limit: written ahead, or as elements."""
     text = document(BODIES[3])
     with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(subtree, "HOT", 0)
+        patch.setattr(subtree, "HOT", hot)
         written = expand_string(text, "t.xacro", text_only=True, prewrite=True).document
         elements = expand_string(text, "t.xacro", text_only=True).document
     assert any(node.kind == WRITTEN for node in nodes(written))
@@ -105,6 +111,10 @@ def test_the_element_limit_is_reported_at_the_same_element_either_way(limit: int
     '<a x="${i}"><b y="${undefined_name}"/></a>',
     '<a x="${i}"><b>${1/0}</b></a>',
     '<a x="${i}"><b y="${\'x\' * 100}"/></a>',
+    # failing at the third call only, where a plan writes the subtree
+    '<a x="${i}"><b y="${[1, 2][i - 1]}"/></a>',
+    '<a x="${i}"><b>${1 / (i - 3)}</b></a>',
+    '<a x="${i}"><b y="x${\'x\' * (i * 20)}"/></a>',
 ])
 def test_errors_are_the_same_either_way(body: str) -> None:
     _, error = same_written_or_walked(document(body), max_string_length=50)
@@ -116,10 +126,10 @@ def test_a_block_stays_elements_where_it_is_inserted() -> None:
     would lose it, so blocks are expanded as elements."""
     text = (f'<robot {NS}><xacro:macro name="m" params="*b **c"><w><xacro:insert_block name="b"/>'
             f'<xacro:insert_block name="c"/></w></xacro:macro>'
-            + '<xacro:m><g x="${1}"><h y="${2}"/></g><k><g x="${3}"><h y="${4}"/></g></k></xacro:m>' * 2
+            + '<xacro:m><g x="${1}"><h y="${2}"/></g><k><g x="${3}"><h y="${4}"/></g></k></xacro:m>' * 3
             + '</robot>')
     walked, error = same_written_or_walked(text)
-    assert error is None and walked is not None and walked.count('<h y="2"/>') == 2
+    assert error is None and walked is not None and walked.count('<h y="2"/>') == 3
 
 
 def test_only_runs_that_want_the_text_alone_write_ahead() -> None:
@@ -131,6 +141,35 @@ def test_only_runs_that_want_the_text_alone_write_ahead() -> None:
             assert not any(node.kind == WRITTEN for node in nodes(result.document)), settings
         result = expand_string(text, "t.xacro", text_only=True, prewrite=True)
         assert any(node.kind == WRITTEN for node in nodes(result.document))
+
+
+def test_a_subtree_is_written_by_its_plan_from_its_third_use_until_it_is_compiled() -> None:
+    """The first two uses walk it; later uses in text-only runs write it by its plan (made
+    once, kept on the parsed element), and runs that want elements never do."""
+    text = document(BODIES[0])
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(subtree, "HOT", 10**9)
+        result = expand_string(text, "t.xacro", text_only=True, prewrite=True)
+        written = [node for node in nodes(result.document) if node.kind == WRITTEN]
+        assert len(written) == 1 and isinstance(written[0].write.__self__, plans.WrittenPlan)
+        assert written[0].values == ["l_3", "1.5"]   # the third call's (i=3, p=0.5)
+        plan = written[0].write.__self__
+        again = expand_string(text, "t.xacro", text_only=True, prewrite=True)
+        reused = [node for node in nodes(again.document) if node.kind == WRITTEN]
+        assert len(reused) == 3 and all(node.write.__self__ is plan for node in reused)
+        elements = expand_string(text, "t.xacro")
+        assert not any(node.kind == WRITTEN for node in nodes(elements.document))
+
+
+def test_a_plan_is_made_only_for_a_subtree_with_a_written_variant() -> None:
+    root = loader.parse_source(SourceFile("t.xacro", f'<r {NS}><a x="${{1}}"><b/>${{2}}</a>'
+                                                     f'<c y="${{3}}"><d z="${{4}}">${{5}}</d></c></r>')).root
+    assert root is not None
+    beside, plain = root.elements()
+    assert subtree.written_plan(beside) is None   # an evaluated text beside an element
+    plan = subtree.written_plan(plain)
+    assert plan is not None and plan.elements == 2
+    assert plan.write("  ", "3", "4", "5") == '  <c y="3">\n    <d z="4">5</d>\n  </c>\n'
 
 
 def compiled(text: str) -> Any:
@@ -250,3 +289,42 @@ def test_random_subtrees_print_and_count_what_the_walk_does(body: str, cut: int)
     full, error = same_written_or_walked(text)
     assert error is None and full is not None
     same_written_or_walked(text, max_output_bytes=max(len(full) - cut, 0))
+
+
+def test_a_plan_warns_where_the_walk_warns() -> None:
+    """A deprecated function warns at each use, at the element being evaluated: walked, or
+    written by a plan (the third call) or by compiled code."""
+    text = document('<a><b/><c v="${len(range(i))}"><d w="${sorted([i])}"/></c></a>')
+
+    def warnings_of(hot: int, written: bool) -> list[str]:
+        found: list[str] = []
+        with pytest.MonkeyPatch.context() as patch:
+            patch.setattr(subtree, "HOT", hot)
+            patch.setattr(loader, "_parsed", WeighedMemo(loader.PARSED_BUDGET))
+            expand_string(text, "t.xacro", on_warning=lambda d: found.append(d.render()),
+                          text_only=written, prewrite=written)
+        return [w.split(": warning")[0] for w in found]
+
+    places = [f"t.xacro:1:{text.index(tag) + 1}" for tag in ("<c ", "<d ")]
+    assert warnings_of(10**9, False) == places * 3
+    assert warnings_of(10**9, True) == places * 3 == warnings_of(0, True)
+
+
+@pytest.mark.parametrize("body", ['<a v="${i}"><b/><c/></a>', '<a><b v="${i}"/><c>${i}</c></a>',
+                                  '<a><b>${i}</b><c/></a>', '<a><b/><c/></a><d v="${i}"/>'])
+def test_a_plan_leaves_the_position_where_the_walk_leaves_it(body: str) -> None:
+    """The context's current position after the last call (where a later message without a
+    place of its own would point): its last element, or its last evaluated text."""
+    from xacrokit.context import Context, Options
+    from xacrokit.packages import PackageResolver
+
+    def position_after(written: bool) -> Any:
+        parsed = loader.parse_source(SourceFile("t.xacro", document(body)))
+        ctx = Context(Options(), {}, PackageResolver(), lambda diagnostic: None, None)
+        ctx.share_static = ctx.prewrite = written
+        with pytest.MonkeyPatch.context() as patch:
+            patch.setattr(subtree, "HOT", 10**9)
+            Expander(ctx).expand_document(parsed)
+        return (ctx.here.line, ctx.here.col)
+
+    assert position_after(True) == position_after(False)
