@@ -71,6 +71,8 @@ BODIES = [
     '<a x="${i}"><!-- first --><b y="${p}"/><!--second--><c><!-- lone --></c></a>',
     # values that are not text: numbers, a list, unicode
     '<a f="${p * 3}" n="${[1, 2]}" u="ü${i}"><b g="${10**20}"/></a>',
+    # an xmlns:xacro holding `$`: evaluated (and counted), but never written
+    '<a x="${i}" xmlns:xacro="http://www.ros.org/wiki/xacro$${i}"><b y="${i}"/></a>',
 ]
 
 
@@ -89,9 +91,10 @@ def test_the_output_limit_refuses_at_the_same_size_either_way(body: str) -> None
 
 
 @pytest.mark.parametrize("hot", [0, 10**9])   # compiled, or its plan
-def test_the_output_limit_counts_a_written_subtree_as_writing_its_elements_would(hot: int) -> None:
+@pytest.mark.parametrize("body", [BODIES[3], BODIES[-1]])
+def test_the_output_limit_counts_a_written_subtree_as_writing_its_elements_would(hot: int, body: str) -> None:
     """Serializing one expansion's document under every limit: written ahead, or as elements."""
-    text = document(BODIES[3])
+    text = document(body)
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(subtree, "HOT", hot)
         written = expand_string(text, "t.xacro", text_only=True, prewrite=True).document
