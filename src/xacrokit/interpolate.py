@@ -38,6 +38,11 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     for part in plan:
         if type(part) is not str:
             compiled, token = part
+            if compiled is None:   # a $(...) with no `$` inside: its value is text
+                part = _substituted(token, ctx)
+                size += len(part)
+                pieces.append(part)
+                continue
             name = compiled.name
             if name is None:
                 part = evaluate_compiled(compiled, token, scope, ctx)
@@ -69,6 +74,15 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     return "".join(pieces)
 
 
+def _substituted(token: Token, ctx: Any) -> str:
+    """A planned `$(...)`: what _eval_token does with it (its contents hold no `$`)."""
+    try:
+        return substitute(f"$({token.value})", ctx)
+    except XacroError as err:
+        _mark(err, token)
+        raise
+
+
 def _joined(pieces: list[str], ctx: Any) -> str:
     """The pieces of a text joined, refused first if the result would be over the string limit."""
     limit = ctx.policy.limits.max_string
@@ -85,10 +99,11 @@ PLAN_GENERATION = 32768   # plans kept per generation (memo.memoised, with its s
 
 @memoised(PLAN_GENERATION, second_use=True)
 def plan_of(text: str) -> Any:
-    """How to evaluate `text` quickly when it is plain text and `${}`s with nothing nested.
+    """How to evaluate `text` quickly when it is plain text, `${}`s and `$()`s with nothing nested.
 
     A tuple (compiled, token) for a lone expression, a list of strings and such tuples for a
-    mix, or _GENERAL. Only texts whose expressions compile get a plan, so errors (which the
+    mix (with compiled None for a `$(...)`: its value is always text, so even a lone one is a
+    list), or _GENERAL. Only texts whose expressions compile get a plan, so errors (which the
     general path reports) are unchanged. A plan depends on the text alone, so plans are shared
     by every expansion in the process, like the compiled expressions they hold. Once the memo
     is busy, a plan is kept only from its text's second use on (memo.memoised): a long chain of
@@ -107,9 +122,11 @@ def plan_of(text: str) -> Any:
             if compiled.warnings:   # the general path reports them (_eval_expression)
                 return _GENERAL
             parts.append((compiled, token))
+        elif token.kind == EXTENSION and "$" not in token.value:
+            parts.append((None, token))   # substituted as it is met (_substituted): text
         else:
             return _GENERAL
-    if len(parts) == 1 and type(parts[0]) is tuple:
+    if len(parts) == 1 and type(parts[0]) is tuple and parts[0][0] is not None:
         return parts[0]
     return parts
 

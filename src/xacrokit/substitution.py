@@ -41,8 +41,9 @@ def substitute(text: str, host: Host) -> str:
     if text.startswith("$(eval ") and text.endswith(")"):
         return evaluate(text[7:-1], host)
     resolved = _resolve(text, host, _FIRST_PASS)
-    # A second pass for `find`, so arg values that contain $(find pkg) resolve too.
-    return _resolve(resolved, host, _SECOND_PASS)
+    # A second pass for `find`, so arg values that contain $(find pkg) resolve too (text
+    # without a `$(` has nothing for it to do, or to refuse).
+    return _resolve(resolved, host, _SECOND_PASS) if "$(" in resolved else resolved
 
 
 def _resolve(text: str, host: Host, commands: tuple[str, ...]) -> str:

@@ -279,17 +279,37 @@ def test_same_text_in_different_scopes_gives_each_scopes_value(scope: Scope, ctx
 
 
 def test_plan_kinds(scope: Scope, ctx: Context) -> None:
-    """A lone expression plans to one (compiled, token); a mix to a list; nesting to general."""
+    """A lone expression plans to one (compiled, token); a mix to a list, a `$(...)` in it
+    (even a lone one: its value is always text) as (None, token); nesting to general."""
     for _ in range(2):   # plans are kept from a text's second use on
-        eval_text("${width}", scope, ctx)
-        eval_text("w=${width}!", scope, ctx)
-        eval_text("${width}$(arg a)", scope, ctx)
-        eval_text("${$(arg a)}", scope, ctx)
+        for text in ("${width}", "w=${width}!", "${width}$(arg a)", "$(arg a)", "$(eval 1 + 1)",
+                     "${$(arg a)}", "$(arg ${'a'})"):
+            eval_text(text, scope, ctx)
     assert type(RECENT_PLANS[0]["${width}"]) is tuple
     assert type(RECENT_PLANS[0]["w=${width}!"]) is list
     assert RECENT_PLANS[0]["w=${width}!"][0] == "w=" and RECENT_PLANS[0]["w=${width}!"][2] == "!"
-    assert RECENT_PLANS[0]["${width}$(arg a)"] is _GENERAL
-    assert RECENT_PLANS[0]["${$(arg a)}"] is _GENERAL
+    mixed = RECENT_PLANS[0]["${width}$(arg a)"]
+    assert [type(c).__name__ for c, _ in mixed] == ["Compiled", "NoneType"] and mixed[1][1].value == "arg a"
+    assert [(c, t.value) for c, t in RECENT_PLANS[0]["$(arg a)"]] == [(None, "arg a")]
+    assert [(c, t.value) for c, t in RECENT_PLANS[0]["$(eval 1 + 1)"]] == [(None, "eval 1 + 1")]
+    assert RECENT_PLANS[0]["${$(arg a)}"] is _GENERAL and RECENT_PLANS[0]["$(arg ${'a'})"] is _GENERAL
+
+
+# a suffix that sends a text down the general path (a `$(...)` with `${}` inside), evaluated
+# after what is before it
+GENERAL = "$(arg ${'a'})"
+
+
+def test_planned_substitutions_say_what_the_general_path_says(scope: Scope, ctx: Context) -> None:
+    """A `$(...)` in a plan gives the general path's text and errors (marked at it)."""
+    assert [eval_text("$(arg a)", scope, ctx) for _ in range(3)] == ["1"] * 3
+    assert [eval_text("<$(arg a)|${width}>", scope, ctx) for _ in range(3)] == ["<1|3>"] * 3
+    assert [eval_text("$(eval 1 + 1)", scope, ctx) for _ in range(3)] == ["2"] * 3
+    assert eval_text("<$(arg a)|${width}>" + GENERAL, scope, ctx) == "<1|3>1"
+    for text in ("x $(arg missing) y", "x $(nope a) y", "$(find)", "x ${width} $(env)", "$(eval 1/0)"):
+        planned = [error(text, scope, ctx) for _ in range(3)]
+        general = error(text + GENERAL, scope, ctx)
+        assert {(e.message, e.span) for e in planned} == {(general.message, general.span)}, text
 
 
 def test_text_that_does_not_compile_keeps_failing(scope: Scope, ctx: Context) -> None:
@@ -303,7 +323,7 @@ def test_text_that_does_not_compile_keeps_failing(scope: Scope, ctx: Context) ->
 def test_planned_errors_match_general_errors(scope: Scope, ctx: Context) -> None:
     """The quick path reports the same message and span as the token-by-token path."""
     quick = error("a ${1/0}", scope, ctx)
-    general = error("a ${1/0}$(arg a)", scope, ctx)
+    general = error("a ${1/0}" + GENERAL, scope, ctx)
     assert quick.message == general.message
     assert quick.span == general.span == (2, 6)
     assert quick.notes == general.notes
