@@ -254,16 +254,6 @@ class Expander:
     def property(self, node: Element, container: Element, macros: Scope, symbols: Scope,
                  has_next: bool) -> None:
         ctx = self.ctx
-        out = container.children
-        if has_next and self.marker_before_indentation(out):
-            # what remove_previous_comments and finish do here: the marker goes after the line's
-            # indentation (a property writes nothing), one generation on
-            out[-2] = out[-1]
-            out[-1] = ctx.marker
-            ctx.marker_generation += 1
-            marker = None
-        else:
-            marker = self.remove_previous_comments(out, has_next)
         ctx.here = node.pos
         plain = node.read
         try:
@@ -281,21 +271,25 @@ class Expander:
                     node.read = (name, typed(value, where), where)
         except XacroError as err:
             raise self._place(err, node.pos)
-        if marker is not None:
-            self.finish(marker, out)
+        self.wrote_nothing(container.children, has_next)
 
-    def marker_before_indentation(self, out: list) -> bool:
-        """Whether `out` ends with the comment-removal marker, then one line's indentation,
-        both above the floor of `out`: there, a xacro tag that writes nothing only moves the
-        marker after the indentation (remove_previous_comments, then finish)."""
-        if len(out) < 2:
-            return False
+    def wrote_nothing(self, out: list, has_next: bool) -> None:
+        """remove_previous_comments, then finish, for a xacro tag that writes nothing (a
+        property, an arg, a macro's definition): where they happen in the handler does not
+        matter then. In the commonest case, when the comment-removal marker and one line's
+        indentation end `out` (above its floor), that only moves the marker after the
+        indentation, one generation on: done here without their calls."""
         ctx = self.ctx
-        last = out[-1]
-        if out[-2] is not ctx.marker or last.kind != TEXT or not last.data.isspace() or last.data.count("\n") > 1:
-            return False
-        floors = ctx.floors.get(id(out)) if ctx.floors else None
-        return not floors or len(out) - 2 >= floors[-1]
+        if has_next and len(out) > 1 and out[-2] is ctx.marker:
+            last = out[-1]
+            if last.kind == TEXT and last.data.isspace() and last.data.count("\n") <= 1:
+                floors = ctx.floors.get(id(out)) if ctx.floors else None
+                if not floors or len(out) - 2 >= floors[-1]:
+                    out[-2] = last
+                    out[-1] = ctx.marker
+                    ctx.marker_generation += 1
+                    return
+        self.finish(self.remove_previous_comments(out, has_next), out)
 
     def _property(self, node: Element, table: Scope, name: Any, value: str | None,
                   default: str | None, remove: str | None, scope: str | None,
@@ -349,7 +343,6 @@ class Expander:
     def macro(self, node: Element, container: Element, macros: Scope, symbols: Scope,
               has_next: bool) -> None:
         ctx = self.ctx
-        marker = self.remove_previous_comments(container.children, has_next)
         ctx.here = node.pos
         name, params = self.attributes(node, ["name"], ["params"])
         if name == "call":
@@ -368,7 +361,7 @@ class Expander:
         macros.set_raw(name, macro)
         if ctx.tracing:   # the reference logs a macro's definition as it logs a property's
             ctx.trace(macros, "set", name, macro)
-        self.finish(marker, container.children)
+        self.wrote_nothing(container.children, has_next)
 
     def arg(self, node: Element, container: Element, macros: Scope, symbols: Scope,
             has_next: bool) -> None:
@@ -378,8 +371,7 @@ class Expander:
         ctx.declare_arg(name, default, node)
         if name not in ctx.args:
             ctx.args[name] = str(self.evaluate(node, "default", default, symbols))
-        marker = self.remove_previous_comments(container.children, has_next)
-        self.finish(marker, container.children)
+        self.wrote_nothing(container.children, has_next)
 
     def element(self, node: Element, container: Element, macros: Scope, symbols: Scope,
                 has_next: bool) -> None:
