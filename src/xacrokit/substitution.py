@@ -8,6 +8,7 @@ if TYPE_CHECKING:
 
 from .errors import XacroError, fail
 from .expressions import ExpressionError, compile_expression
+from .memo import memoised
 from .sandbox import Policy, SandboxError, checked_math, trusted
 
 VALID_COMMANDS = ["find", "env", "optenv", "dirname", "arg"]
@@ -48,17 +49,24 @@ def substitute(text: str, host: Host) -> str:
 
 def _resolve(text: str, host: Host, commands: tuple[str, ...]) -> str:
     resolved = text
-    for command_text in collect(text):
-        words = [w for w in command_text.split(" ") if w]
+    for command_text, written, words in _commands(text):
         if not words or words[0] not in VALID_COMMANDS:
             fail(f"Unknown substitution command [{command_text}]. Valid commands are {VALID_COMMANDS}",
                  hint="use one of $(arg NAME), $(find PKG), $(env VAR), $(optenv VAR DEFAULT), "
                       "$(dirname), $(cwd) or $(eval EXPR)")
-        command, args = words[0], words[1:]
+        command = words[0]
         if command in commands:
-            value = _COMMANDS[command](host, command_text, args)
-            resolved = resolved.replace(f"$({command_text})", value)
+            value = _COMMANDS[command](host, command_text, list(words[1:]))
+            resolved = resolved.replace(written, value)
     return resolved
+
+
+@memoised(4096)
+def _commands(text: str) -> tuple[tuple[str, str, tuple[str, ...]], ...]:
+    """Each `$(…)` of `text` (collect): its contents, as written, and its words. A pure function
+    of the text, kept: the same texts are substituted at every run. (collect's errors are
+    raised, not kept, so they come at every call, before anything is substituted.)"""
+    return tuple([(inner, f"$({inner})", tuple([w for w in inner.split(" ") if w])) for inner in collect(text)])
 
 
 def _arg(host: Host, text: str, args: list[str]) -> str:

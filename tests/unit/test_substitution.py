@@ -265,6 +265,23 @@ def test_several_commands_in_one_text(host: FakeHost) -> None:
     assert substitute("$(find arm)/$(arg name)_$(env HOME_DIR)", host) == "/opt/arm/left_/home/me"
 
 
+def test_a_text_substituted_again_reads_the_values_of_now() -> None:
+    """The commands of a text are kept once read (their words are a function of the text),
+    their values never: a changed arg or environment gives the new value, and an unknown
+    command or a malformed text fails at every use, after the commands before it."""
+    text = "$(arg name)/$(optenv SIDE left)"
+    first, second = FakeHost(args={"name": "a"}), FakeHost(args={"name": "b"}, env={"SIDE": "right"})
+    assert [substitute(text, host) for host in (first, second, first)] == ["a/left", "b/right", "a/left"]
+    for bad in ("$(optenv SIDE l) $(bogus x)", "$(optenv SIDE l) $(arg a$b)"):
+        for _ in range(2):
+            host = FakeHost(args={"name": "a"})
+            with pytest.raises(XacroError) as info:
+                substitute(bad, host)
+            assert ("Unknown substitution command" in info.value.message) == ("bogus" in bad)
+            # an unknown command fails after the command before it is read; a malformed text first
+            assert host.env_reads == ([("SIDE", False)] if "bogus" in bad else [])
+
+
 # -- $(eval ...) ------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("text, expected", [
