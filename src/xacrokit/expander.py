@@ -16,7 +16,7 @@ from .dom import COMMENT, ELEMENT, MARKER, TEXT, Comment, Document, Element, Sta
 from .errors import XacroError, did_you_mean, fail
 from .expressions import KEYWORDS
 from .locate import attribute_name_position, attribute_position, text_position
-from .macros import Macro
+from .macros import Macro, may_define_macros, parse_params
 from .source import Frame, Pos
 from .symbols import Scope, boolean, typed
 from .interpolate import RECENT_PLANS, eval_text, evaluate_compiled
@@ -344,6 +344,24 @@ class Expander:
               has_next: bool) -> None:
         ctx = self.ctx
         ctx.here = node.pos
+        known = node.read
+        if type(known) is tuple:   # a parsed definition met before, that drew no message
+            name, params, defaults, may_define = known
+        else:
+            name, params, defaults, may_define = self._macro_definition(node)
+        macro = dict.get(macros, name)
+        if not isinstance(macro, Macro):
+            macro = Macro(name)
+        macro.define_parsed(node, params, defaults, may_define, ctx.current_file())
+        macros.set_raw(name, macro)
+        if ctx.tracing:   # the reference logs a macro's definition as it logs a property's
+            ctx.trace(macros, "set", name, macro)
+        self.wrote_nothing(container.children, has_next)
+
+    def _macro_definition(self, node: Element) -> tuple[str, list[str], dict, bool]:
+        """A definition's name and parameters, checked. A parsed tag whose name and attributes
+        drew no message keeps them (Element.read): they depend on its attributes alone."""
+        ctx = self.ctx
         name, params = self.attributes(node, ["name"], ["params"])
         if name == "call":
             fail("Invalid use of macro name 'call'", self.at(node, "name"), stack=ctx.frame,
@@ -351,17 +369,16 @@ class Expander:
         if "." in name:
             fail(f"macro names must not contain '.' (reserved for namespaces): {name}",
                  self.at(node, "name"), stack=ctx.frame)
+        quiet = node.read is True
         if name.startswith(XACRO):
             ctx.warn(f"macro names must not contain prefix 'xacro:': {name}", node.pos)
             name = name[len(XACRO):]
-        macro = dict.get(macros, name)
-        if not isinstance(macro, Macro):
-            macro = Macro(name)
-        macro.define(node, params, ctx.current_file())
-        macros.set_raw(name, macro)
-        if ctx.tracing:   # the reference logs a macro's definition as it logs a property's
-            ctx.trace(macros, "set", name, macro)
-        self.wrote_nothing(container.children, has_next)
+            quiet = False   # the warning comes at every definition
+        names, defaults = parse_params(params or "")
+        definition = (name, names, defaults, may_define_macros(node))
+        if quiet:
+            node.read = definition
+        return definition
 
     def arg(self, node: Element, container: Element, macros: Scope, symbols: Scope,
             has_next: bool) -> None:

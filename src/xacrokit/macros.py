@@ -25,11 +25,17 @@ class Macro:
         self.may_define = True   # whether expanding the body can define macros (see define)
 
     def define(self, body: Element, params: str | None, file: str | None) -> None:
+        names, defaults = parse_params(params or "")
+        self.define_parsed(body, names, defaults, may_define_macros(body), file)
+
+    def define_parsed(self, body: Element, params: list[str], defaults: dict[str, tuple[str | None, str | None]],
+                      may_define: bool, file: str | None) -> None:
+        """define() with the parameters read already (parse_params, may_define_macros)."""
         self.body = body
         self.pos = body.pos
         self.history.append(file)
-        self.params, self.defaults = parse_params(params or "")
-        self.may_define = may_define_macros(body)
+        self.params, self.defaults = params, defaults
+        self.may_define = may_define
 
     def signature(self) -> str:
         parts = []
