@@ -20,7 +20,7 @@ KEYWORDS = frozenset((
 # order (sandbox.Policy passes its functions in the same order): the general compiler names them
 # as the lambda's parameters, the quick one's code and runners take them as one tuple (quick.py).
 HELPERS = ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format",
-           "_xk_compare", "_xk_join")
+           "_xk_compare", "_xk_join", "_xk_unpacked")
 
 
 class ExpressionError(Exception):

@@ -34,7 +34,7 @@ ALLOWED_NODES: frozenset[type] = frozenset({
     ast.arguments, ast.arg, ast.keyword, ast.NamedExpr,
 })
 
-_ATTR, _CALL, _BINOP, _STORE, _TICK, _FORMAT, _COMPARE, _JOIN = HELPERS
+_ATTR, _CALL, _BINOP, _STORE, _TICK, _FORMAT, _COMPARE, _JOIN, _UNPACKED = HELPERS
 # every generator expression costs this much work when it is made (a chain of them is memory)
 GENERATOR_COST = 100
 _GUARDED_OPS = {ast.Pow: "**", ast.Mult: "*", ast.LShift: "<<", ast.Add: "+", ast.Mod: "%"}
@@ -68,7 +68,26 @@ def compile_checked(source: str, text: str) -> Compiled:
         # what Python's parser lets through and its compiler refuses (`f(a=1, a=2)`)
         raise ExpressionError(f"invalid syntax: {exc.msg}") from None
     lambda_code = next(c for c in module.co_consts if isinstance(c, types.CodeType))
-    return Compiled(text, lambda_code, True, rewriter.stores, warnings=warned + more)
+    return Compiled(text, _own_names(lambda_code), True, rewriter.stores, warnings=warned + more)
+
+
+_WRAPPER = "<lambda>.<locals>."
+
+
+def _own_names(code: types.CodeType) -> types.CodeType:
+    """`code` with the functions inside it named as the reference's plain eval names them: a
+    user's lambda is `<lambda>`, not `<lambda>.<locals>.<lambda>` inside our guarded lambda
+    (Python's messages name it: "<lambda>() missing 1 required positional argument: 'x'")."""
+    consts = tuple(_renamed(c) if isinstance(c, types.CodeType) else c for c in code.co_consts)
+    if all(a is b for a, b in zip(consts, code.co_consts)):
+        return code
+    return code.replace(co_consts=consts)
+
+
+def _renamed(code: types.CodeType) -> types.CodeType:
+    inner = _own_names(code)
+    name = inner.co_qualname
+    return inner.replace(co_qualname=name[len(_WRAPPER):]) if name.startswith(_WRAPPER) else inner
 
 
 # catch_warnings swaps the process's filters: two at once in two threads could leave ours
@@ -220,6 +239,12 @@ class _Rewriter:
         func = self.visit(node.func)
         args = [self.visit(a) for a in node.args]
         keywords = [self.visit(k) for k in node.keywords]
+        if any(type(a) is ast.Starred for a in node.args) or any(k.arg is None for k in node.keywords):
+            # `f(*a, **k)`: Python unpacks the arguments at the call, and names the function
+            # called when it cannot; that must be `f`, not our helper (Policy.unpacked)
+            self.guarded = True
+            return _located(ast.Call(func=self._call(_UNPACKED, [func], node), args=args,
+                                     keywords=keywords), node)
         return self._call(_CALL, [func, *args], node, keywords)
 
     def visit_BinOp(self, node: ast.BinOp) -> ast.AST:

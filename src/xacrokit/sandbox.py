@@ -122,7 +122,7 @@ class Policy:
         self.run_token = object()
         self.formatter: Any = None   # made on first use (str.format is rare; `string` costs start-up)
         self.helpers = (self.getattr, self.call, self.binop, _no_store, self.tick, self.format,
-                        self.compare, self.join)
+                        self.compare, self.join, self.unpacked)
         self.plain_calls = _plain_calls(None)   # called at once by call() (see _plain_calls)
         # the usual results, written at once: a float, a bool or a machine-sized integer has
         # at most SHORT_TEXT characters, so only a tiny string limit can refuse one (text())
@@ -315,6 +315,10 @@ class Policy:
         return trusted(method)
 
     # -- calls ------------------------------------------------------------------------------
+
+    def unpacked(self, func: Any) -> _Unpacked:
+        """What a call with unpacked arguments (`f(*a, **k)`) calls: `func` through call()."""
+        return _Unpacked(self, func)
 
     def call(self, func: Any, *args: Any, **kwargs: Any) -> Any:
         if id(func) in self.plain_calls and self._may_call(func):
@@ -599,6 +603,34 @@ def trusted(func: Callable[..., Any]) -> Callable[..., Any]:
         func.__qualname__ = func.__name__   # str() of it must not show where we define it
     func.xacro_callable = True   # type: ignore[attr-defined]
     return func
+
+
+class _Unpacked:
+    """`func`, called through Policy.call. When Python cannot unpack a call's arguments
+    (`'a'.split(*1)`, `len(**'x')`, a keyword given twice), its message names the function
+    called by its __qualname__ and __module__: this one answers with `func`'s, so the message
+    is the reference's ("str.split() argument after * must be an iterable, not int")."""
+
+    __slots__ = ("policy", "func")
+
+    def __init__(self, policy: Policy, func: Any) -> None:
+        self.policy = policy
+        self.func = func
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Any:
+        return self.policy.call(self.func, *args, **kwargs)
+
+    def __getattr__(self, name: str) -> Any:
+        if name == "__qualname__":
+            return getattr(self.func, "__qualname__")
+        raise AttributeError(name)
+
+    def __str__(self) -> str:   # what Python names a function without a __qualname__ by
+        return str(self.func)
+
+
+# (a property set after the class is made: the class statement's own __module__ is a string)
+_Unpacked.__module__ = property(lambda self: getattr(self.func, "__module__", None))  # type: ignore[assignment]
 
 
 def _callable_name(func: Any) -> str:

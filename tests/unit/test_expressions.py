@@ -69,9 +69,13 @@ class Recorder:
             value = repr(value)
         return format(value, spec)
 
+    def unpacked(self, func: Any) -> Any:
+        """A call with unpacked arguments: Python unpacks them, then the call goes to call()."""
+        return lambda *args, **kwargs: self.call(func, *args, **kwargs)
+
     def helpers(self) -> tuple[Any, ...]:
         return (self.attr, self.call, self.binop, self.store, self.tick, self.format,
-                self.compare, self.join)
+                self.compare, self.join, self.unpacked)
 
 
 def run(source: str, **names: Any) -> tuple[Any, Recorder]:
@@ -150,7 +154,24 @@ def test_guarded_expression_is_a_lambda_of_the_helpers() -> None:
     assert compiled.code.co_argcount == len(HELPERS)
     assert compiled.code.co_varnames[:len(HELPERS)] == HELPERS
     assert HELPERS == ("_xk_attr", "_xk_call", "_xk_binop", "_xk_store", "_xk_tick", "_xk_format",
-                       "_xk_compare", "_xk_join")
+                       "_xk_compare", "_xk_join", "_xk_unpacked")
+
+
+@pytest.mark.parametrize("source", ["f(*a)", "f(**k)", "f(1, *a, x=2, **k)"])
+def test_a_call_with_unpacked_arguments_goes_through_the_unpacked_helper(source: str) -> None:
+    """Python unpacks the arguments at the call of what `_xk_unpacked(f)` gives (so its
+    messages name `f`), which calls `f` through the policy's call."""
+    value, recorder = run(source, f=lambda *a, **k: (a, k), a=[7], k={"z": 9})
+    assert value == eval(source, {"f": lambda *a, **k: (a, k), "a": [7], "k": {"z": 9}})  # noqa: S307
+    assert [entry[0] for entry in recorder.log] == ["call"]
+
+
+def test_a_users_lambda_keeps_its_own_name() -> None:
+    """Inside the guarded lambda, a user's lambda is named `<lambda>` as Python's eval names it."""
+    value, _ = run("(lambda x: x)", f=None)
+    assert value.__qualname__ == "<lambda>"
+    inner, _ = run("(lambda x: lambda: x)(1)", f=None)
+    assert inner.__qualname__ == "<lambda>.<locals>.<lambda>"
 
 
 # -- the rewrite ---------------------------------------------------------------------------------

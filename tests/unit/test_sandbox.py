@@ -358,3 +358,45 @@ def test_deep_nesting_is_still_refused_when_it_is_not_a_cycle() -> None:
     loop: list = [1]
     loop.append(loop)
     assert policy.text(loop) == "[1, [...]]"
+
+
+# -- Python's own messages, as the reference's plain eval gives them -----------------------------
+
+def python_error(expression: str) -> str:
+    """What plain Python says when `expression` fails (the reference evaluates with eval)."""
+    with pytest.raises(Exception) as caught:
+        eval(expression, {"len": len})   # noqa: S307 - the oracle: Python itself, on our own test text
+    return str(caught.value)
+
+
+@pytest.mark.parametrize("expression", [
+    "'a,b'.split(*1)",                      # not iterable
+    "'a,b'.split(**'x')",                   # not a mapping
+    "len(**'a')",
+    "(lambda x: x)(*5)",
+    "(lambda x: x)()",                      # a user's lambda is named as Python names it
+    "(lambda x: x)(1, 2)",
+    "(lambda x: x)(y=1)",
+    "(lambda x: (lambda y: y)())(1)",
+])
+def test_a_call_python_refuses_is_refused_in_pythons_words(expression: str) -> None:
+    """Unpacked arguments go through the policy like any call (Policy.unpacked), and Python
+    names the function called in its message: the user's, never one of ours."""
+    message = refused(expression.replace("len(", "python.len("))
+    assert python_error(expression) in message and "Policy" not in message and "xacrokit" not in message
+
+
+@pytest.mark.parametrize("expression, expected", [
+    ("'a,b'.split(*[','])", "['a', 'b']"),
+    ("python.max(*[1, 3, 2])", "3"),
+    ("python.sorted(*[[3, 1]], **python.dict(reverse=True))", "[3, 1]"),
+    ("(lambda *a, **k: python.len(a) + python.len(k))(*[1, 2], **python.dict(x=1))", "3"),
+])
+def test_unpacked_arguments_work(expression: str, expected: str) -> None:
+    assert value(expression) == expected
+
+
+def test_unpacked_arguments_are_still_checked() -> None:
+    """The function called through unpacking passes the same policy as a plain call."""
+    assert "type() may only be called with one argument" in refused("python.type(*['a', (), python.dict()])")
+    assert "type() may only be called with one argument" in refused("python.type('a', *[(), python.dict()])")
