@@ -173,7 +173,7 @@ class Expander:
                             # (in `static`: a new local would change this frame's size, see call_macro)
                             static = node.read
                             if static is None:
-                                static = node.read = subtree.written_plan(node) or False
+                                static = node.read = _plan_of(node)
                             if static is not False and ctx.elements + static.elements <= ctx.options.max_elements:
                                 out.append(static.build(self, symbols, ctx))
                                 continue
@@ -813,6 +813,15 @@ class Expander:
         if err.frame is None:
             err.frame = self.ctx.frame
         return err
+
+
+def _plan_of(node: Element) -> Any:
+    """plans.plan_of_subtree, with plans.py imported at the first plan (a run of a small
+    robot may never need one; a function of its own, so expand_children's frame stays as it is)."""
+    if subtree.written_elements(node) is None:
+        return False
+    from .plans import plan_of_subtree
+    return plan_of_subtree(node)
 
 
 class CallLayout:

@@ -17,7 +17,7 @@ if TYPE_CHECKING:
 from .dom import COMMENT, ELEMENT, TEXT, Element, Written
 from .interpolate import plan_of
 from .serializer import escape
-from .subtree import XACRO, evaluated_attribute, evaluated_text
+from .subtree import XACRO, evaluated_attribute, evaluated_text, written_elements
 
 
 class WrittenPlan:
@@ -74,9 +74,16 @@ class WrittenPlan:
 _HERE, _ATTRIBUTE, _TEXT = 0, 1, 2
 
 
+def plan_of_subtree(node: Element) -> WrittenPlan | bool:
+    """The WrittenPlan of a subtree, or False when it has no written variant (what the
+    expander keeps on the element, Element.read)."""
+    elements = written_elements(node)
+    return False if elements is None else written_plan(node, elements)
+
+
 def written_plan(node: Element, elements: int) -> WrittenPlan:
     """The WrittenPlan of a subtree of `elements` elements that has a written variant (no
-    xacro tags: see subtree.written_plan)."""
+    xacro tags: see subtree.written_elements)."""
     builder = _PlanBuilder()
     builder.element(node, 0)
     builder.finish()

@@ -462,14 +462,13 @@ def evaluated_text(x: Any, symbols: Any, ctx: Any, node: Text, pos: Any) -> str:
     return text
 
 
-def written_plan(node: Element) -> Any:
-    """The subtree's plans.WrittenPlan, or None when it has no written variant (plans.py is
-    imported at the first plan: a run of a small robot may never need one)."""
+def written_elements(node: Element) -> int | None:
+    """The number of elements of a subtree that has a written variant without xacro tags (the
+    subtree a plans.WrittenPlan can write), else None."""
     size = _size(node)
     if size is None or size[0] < MIN_ELEMENTS or size[1] or not _writable(node):
         return None
-    from .plans import written_plan as plan
-    return plan(node, size[0])
+    return size[0]
 
 
 # What generated code sees besides its constants (no builtins but len).

@@ -169,9 +169,9 @@ def test_a_plan_is_made_only_for_a_subtree_with_a_written_variant() -> None:
                                                      f'<c y="${{3}}"><d z="${{4}}">${{5}}</d></c></r>')).root
     assert root is not None
     beside, plain = root.elements()
-    assert subtree.written_plan(beside) is None   # an evaluated text beside an element
-    plan = subtree.written_plan(plain)
-    assert plan is not None and plan.elements == 2
+    assert plans.plan_of_subtree(beside) is False   # an evaluated text beside an element
+    plan = plans.plan_of_subtree(plain)
+    assert isinstance(plan, plans.WrittenPlan) and plan.elements == 2
     assert plan.write("  ", "3", "4", "5") == '  <c y="3">\n    <d z="4">5</d>\n  </c>\n'
 
 
@@ -331,3 +331,17 @@ def test_a_plan_leaves_the_position_where_the_walk_leaves_it(body: str) -> None:
         return (ctx.here.line, ctx.here.col)
 
     assert position_after(True) == position_after(False)
+
+
+def test_plans_are_imported_by_the_first_run_that_makes_one(tmp_path: Any) -> None:
+    """plans.py is loaded when a plan is first made (a subtree's third use), not before: a
+    command whose subtrees are used once or twice never imports it."""
+    import subprocess
+    import sys
+    (tmp_path / "twice.xacro").write_text(document(BODIES[0]).replace('<xacro:m i="3"/>', ""))
+    (tmp_path / "thrice.xacro").write_text(document(BODIES[0]))
+    code = ("import sys\nfrom xacrokit import api\n"
+            "api.process_file(sys.argv[1])\nprint('xacrokit.plans' in sys.modules)\n")
+    answers = [subprocess.run([sys.executable, "-c", code, name], cwd=tmp_path, capture_output=True,
+                              text=True, timeout=60).stdout for name in ("twice.xacro", "thrice.xacro")]
+    assert answers == ["False\n", "True\n"]
