@@ -30,7 +30,7 @@ if TYPE_CHECKING:
 
 # Longer texts go the general way, whose limits on size and nesting then apply unchanged.
 MAX_LENGTH = 200
-# The guarded code takes the helpers as one tuple (`lambda *_xk_:`): the general compiler's eight
+# The guarded code takes the helpers as one tuple (`lambda *_xk_:`): the general compiler's nine
 # named parameters cost more to compile than most expressions; user code cannot name `_xk_`
 # (no name here starts with `_`). The runners get the same tuple.
 _ATTR_AT, _CALL_AT, _BINOP_AT, _COMPARE_AT = (HELPERS.index(name) for name in

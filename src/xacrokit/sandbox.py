@@ -104,7 +104,8 @@ class Limits:
 
 
 class Policy:
-    """The choke point: `getattr`, `call`, `binop`, `tick` and `format` of sandboxed code.
+    """The choke point: `getattr`, `call` (also through `unpacked`), `binop`, `tick` and
+    `format` of sandboxed code.
 
     `namespace_types` are our own objects that answer attribute access themselves through a
     `xacro_attribute(name)` method; `callables` are the ids of the functions the globals expose.
