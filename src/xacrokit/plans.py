@@ -14,29 +14,29 @@ TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any
 
-from .dom import COMMENT, ELEMENT, TEXT, Element, Written
-from .interpolate import plan_of
+from .dom import Element, Text, Written
 from .serializer import escape
-from .subtree import XACRO, evaluated_attribute, evaluated_text, written_elements
+from .subtree import (_Template, _Writer, attribute_plan, evaluated_attribute, evaluated_text,
+                      written_elements)
 
 
 class WrittenPlan:
     """The written variant of a subtree without compiling it: what its compiled code would do,
     as data. The values to evaluate, in order (each setting ctx.here first where the compiled
-    code does), and its text as _Writer.written makes it, with a slot for each value and for
-    the indentation.
+    code does), and its text as _Writer.written gathers it (subtree._Template), with a slot for
+    each value and for the indentation.
 
     No elements are made and written out one by one, and nothing is compiled."""
 
     __slots__ = ("steps", "parts", "value_slots", "indent_slots", "counted", "lines", "elements")
 
-    def __init__(self, builder: _PlanBuilder, elements: int) -> None:
-        self.steps = builder.steps
-        self.parts = builder.parts
-        self.value_slots = builder.value_slots   # (slot, value index)
-        self.indent_slots = builder.indent_slots
-        self.counted = builder.counted           # what the output limit counts, but the values
-        self.lines = builder.lines
+    def __init__(self, steps: list[tuple], template: _Template, elements: int) -> None:
+        self.steps = steps
+        self.parts = template.parts
+        self.value_slots = template.value_slots   # (slot, value index)
+        self.indent_slots = template.indent_slots
+        self.counted = template.counted           # what the output limit counts, but the values
+        self.lines = template.lines
         self.elements = elements
 
     def build(self, x: Any, symbols: Any, ctx: Any) -> Written:
@@ -84,124 +84,46 @@ def plan_of_subtree(node: Element) -> WrittenPlan | bool:
 def written_plan(node: Element, elements: int) -> WrittenPlan:
     """The WrittenPlan of a subtree of `elements` elements that has a written variant (no
     xacro tags: see subtree.written_elements)."""
-    builder = _PlanBuilder()
-    builder.element(node, 0)
-    builder.finish()
-    return WrittenPlan(builder, elements)
+    writer, template = _PlanWriter(), _Template()
+    writer.written(node, 0, template)
+    writer.finish()
+    return WrittenPlan(writer.steps, template, elements)
 
 
-class _PlanBuilder:
-    """_Writer.written and _Template for a WrittenPlan: the same text and counts, the same
-    evaluations in the same order, and ctx.here set where compiled code sets it; gathered as
-    data in one pass (a plan is made at a subtree's third use, so making it must cost little)."""
-
-    __slots__ = ("steps", "parts", "literal", "value_slots", "indent_slots", "counted", "lines",
-                 "values", "pending_here")
+class _PlanWriter(_Writer):
+    """_Writer.written, gathering steps for a WrittenPlan instead of lines of code: constants
+    are the values themselves, and an evaluated value is named by its index (in the order the
+    steps evaluate them)."""
 
     def __init__(self) -> None:
+        super().__init__({}, None, count_each=False)   # type: ignore[arg-type]  # no xacro tags here
         self.steps: list[tuple] = []
-        self.parts: list[str] = []
-        self.literal = ""   # text not yet in parts
-        self.value_slots: list[tuple[int, int]] = []
-        self.indent_slots: list[int] = []
-        self.counted = 0
-        self.lines = 0
-        self.values = 0
-        self.pending_here: Any = None
+        self.count = 0
+
+    def constant(self, value: Any) -> Any:
+        return value
+
+    def here(self, pos: Any) -> None:
+        self.pending_here = None
+        self.steps.append((_HERE, pos))
 
     def finish(self) -> None:
-        self._flush()
         if self.pending_here is not None:
             self.steps.append((_HERE, self.pending_here))
+            self.pending_here = None
 
-    def _flush(self) -> None:
-        if self.literal:
-            self.parts.append(self.literal)
-            self.literal = ""
+    def escaped(self, local: Any) -> Any:
+        return local   # a plan's values are escaped as they are evaluated (WrittenPlan.build)
 
-    def _indent(self, depth: int) -> None:
-        self._flush()
-        self.indent_slots.append(len(self.parts))
-        self.parts.append("")
-        self.literal = "  " * depth
+    def evaluated_attribute(self, node: Any, name: str, value: str, pos: Any) -> Any:
+        self.steps.append((_ATTRIBUTE, *attribute_plan(value), node, name, pos, name != "xmlns:xacro"))
+        return self._next()
 
-    def _line(self, depth: int) -> None:
-        self._indent(depth)
-        self.counted += 2 * depth
-        self.lines += 1
-
-    def _value(self, index: int) -> None:
-        self._flush()
-        self.value_slots.append((len(self.parts), index))
-        self.parts.append("")
-
-    def _fixed(self, text: str) -> None:
-        self.literal += text
-        self.counted += len(text)
+    def evaluated_text(self, node: Text) -> tuple[Any, Any]:
+        self.here(node.pos)
+        self.steps.append((_TEXT, node, node.pos))
+        return self._next(), node.pos
 
     def _next(self) -> int:
-        self.values += 1
-        return self.values - 1
-
-    def element(self, node: Element, depth: int) -> None:
-        attrs, pos = node.attrs, node.pos
-        # _Writer.attribute_codes: ctx.here, then each value with `$` evaluated, in order
-        if any("$" in value and not name.startswith(XACRO) for name, value in attrs.items()):
-            self.pending_here = None
-            self.steps.append((_HERE, pos))
-        else:
-            self.pending_here = pos
-        evaluated: dict[str, int] = {}
-        for name, value in attrs.items():
-            if "$" in value and not name.startswith(XACRO):
-                plan = plan_of(value)   # as _Writer.evaluated_attribute
-                if type(plan) is tuple and plan[0].name is not None:
-                    what: tuple = (plan[0].name, plan[0], plan[1])
-                elif type(plan) is tuple:
-                    what = (None, plan[0], plan[1])
-                else:
-                    what = (None, None, value)
-                self.steps.append((_ATTRIBUTE, *what, node, name, pos, name != "xmlns:xacro"))
-                evaluated[name] = self._next()
-        # _Writer.written: the text as the serializer writes it
-        tag = node.tag
-        self._line(depth)
-        self.literal += "<" + tag
-        self.counted += 1 + 3 * len(tag)   # the serializer counts a tag three times
-        for name in sorted(attrs):
-            if name.startswith(XACRO) or name == "xmlns:xacro":
-                continue
-            self.literal += f' {name}="'
-            self.counted += len(name) + 4
-            if name in evaluated:
-                self._value(evaluated[name])
-            else:
-                self._fixed(escape(attrs[name]))
-            self.literal += '"'
-        children = node.children
-        if not children:
-            self.literal += "/>\n"
-        elif len(children) == 1 and children[0].kind == TEXT:
-            self.literal += ">"
-            text = children[0]
-            if "$" in text.data:
-                self.pending_here = None   # _Writer.evaluated_text
-                self.steps.append((_HERE, text.pos))
-                self.steps.append((_TEXT, text, text.pos))
-                self._value(self._next())
-            else:
-                self._fixed(escape(text.data))
-            self.literal += f"</{tag}>\n"
-        else:
-            self.literal += ">\n"
-            for child in children:
-                if child.kind == ELEMENT:
-                    self.element(child, depth + 1)
-                elif child.kind == COMMENT:   # on its own line, not counted
-                    self._indent(depth + 1)
-                    self.literal += f"<!--{child.data}-->\n"
-                elif child.data and not child.data.isspace():   # a text without `$`: _writable
-                    self._line(depth + 1)
-                    self._fixed(escape(child.data) + "\n")
-            self._indent(depth)   # the closing tag: not counted (the opening counted it)
-            self.literal += f"</{tag}>\n"
+        self.count += 1
+        return self.count - 1

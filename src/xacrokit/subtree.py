@@ -184,19 +184,26 @@ def _writable(root: Element) -> bool:
 
 class _Template:
     """A subtree's text as serializer._write_element writes it (indent "  ", newline "\\n"),
-    gathered by _Writer.written: literal pieces, the subtree's indentation, and the escaped
-    values its build evaluates; and what the serializer's output limit counts for it (a
-    constant, plus the indentation's length per line, plus the values' lengths)."""
+    gathered by _Writer.written: literal text, with a slot for the subtree's indentation and for
+    each escaped value its build evaluates; and what the serializer's output limit counts for
+    it (a constant, plus the indentation's length per line, plus the values' lengths). Compiled
+    code writes it with a generated write() (function), a plan with its parts (plans.py)."""
 
     def __init__(self) -> None:
-        self.pieces: list[tuple[str, str]] = []   # ("text", literal), ("indent", ""), ("value", local)
+        self.parts: list[str] = []   # literal text, "" where a slot is
+        self.indent_slots: list[int] = []
+        self.value_slots: list[tuple[int, Any]] = []   # (slot, the value's local or index)
         self.counted = 0
         self.lines = 0
-        self.values: list[str] = []
+        self._open = False   # whether the last part is literal text, still growing
 
     def text(self, literal: str) -> None:
         """Literal text the output limit does not count (or counts in `counted` itself)."""
-        self.pieces.append(("text", literal))
+        if self._open:
+            self.parts[-1] += literal
+        elif literal:
+            self.parts.append(literal)
+            self._open = True
 
     def fixed(self, literal: str) -> None:
         """Literal text the output limit counts as it is (a value, a text)."""
@@ -205,7 +212,7 @@ class _Template:
 
     def indent(self, depth: int) -> None:
         """The indentation of a line `depth` levels into the subtree."""
-        self.pieces.append(("indent", ""))
+        self.indent_slots.append(self._slot())
         self.text("  " * depth)
 
     def line(self, depth: int) -> None:
@@ -214,30 +221,31 @@ class _Template:
         self.counted += 2 * depth
         self.lines += 1
 
-    def value(self, local: str) -> None:
-        self.values.append(local)
-        self.pieces.append(("value", local))
+    def value(self, local: Any) -> None:
+        self.value_slots.append((self._slot(), local))
+
+    def _slot(self) -> int:
+        self.parts.append("")
+        self._open = False
+        return len(self.parts) - 1
+
+    @property
+    def values(self) -> list[Any]:
+        return [local for _, local in self.value_slots]
 
     def function(self, writer: _Writer) -> list[str]:
         """The lines of `write(i, *values)`, the text at indentation `i` (literals are constants)."""
-        parts: list[str] = []
-        literal = ""
-        for kind, piece in self.pieces:
-            if kind == "text":
-                literal += piece
-                continue
-            if literal:
-                parts.append(writer.constant(literal))
-                literal = ""
-            parts.append("i" if kind == "indent" else piece)
-        if literal:
-            parts.append(writer.constant(literal))
+        slots: dict[int, str] = {slot: "i" for slot in self.indent_slots}
+        slots.update(self.value_slots)
+        parts = [slots[index] if index in slots else writer.constant(part)
+                 for index, part in enumerate(self.parts)]
         # a join of names: an f-string of as many parts takes longer to compile
         return [f"def write({', '.join(['i', *self.values])}):", f"    return ''.join(({', '.join(parts)},))"]
 
     def result(self, writer: _Writer) -> str:
-        counted = " + ".join([str(self.counted), *(f"len({v})" for v in self.values)])
-        return f"Written(write, ({''.join(v + ', ' for v in self.values)}), {counted}, {self.lines})"
+        values = self.values
+        counted = " + ".join([str(self.counted), *(f"len({v})" for v in values)])
+        return f"Written(write, ({''.join(v + ', ' for v in values)}), {counted}, {self.lines})"
 
 
 class _Writer:
@@ -397,13 +405,7 @@ class _Writer:
         (evaluated, written as text, errors located at the attribute, counted against the
         output limit): the code to compile stays small, and compiling is most of its cost."""
         local = self.name("v")
-        plan = plan_of(value)   # what eval_text would look up (a pure function of the text)
-        if type(plan) is tuple and plan[0].name is not None:   # a lone ${name}
-            what = f"{self.constant(plan[0].name)}, {self.constant(plan[0])}, {self.constant(plan[1])}"
-        elif type(plan) is tuple:   # a lone ${expr}
-            what = f"None, {self.constant(plan[0])}, {self.constant(plan[1])}"
-        else:
-            what = f"None, None, {self.constant(value)}"
+        what = ", ".join("None" if v is None else self.constant(v) for v in attribute_plan(value))
         self.lines.append(f"{local} = evaluated_attribute(x, symbols, ctx, {what}, {node}, "
                           f"{self.constant(name)}, {pos})")
         return local
@@ -419,6 +421,14 @@ class _Writer:
 
 # What the compiled code calls for each value it evaluates: the steps of the walk
 # (Expander.eval_attributes, Expander.expand_children), in the same order.
+
+def attribute_plan(value: str) -> tuple[str | None, Any, Any]:
+    """evaluated_attribute's (name, compiled, token) for an attribute's text: what eval_text
+    would look up (plan_of, a pure function of the text), so the walk's steps are taken."""
+    plan = plan_of(value)
+    if type(plan) is tuple:   # a lone ${name} (its name), or a lone ${expr} (name None)
+        return plan[0].name, plan[0], plan[1]
+    return None, None, value   # any other text: eval_text
 
 def evaluated_attribute(x: Any, symbols: Any, ctx: Any, name: str | None, compiled: Any, token: Any,
                         node: Element, attribute: str, pos: Any) -> str:
