@@ -56,7 +56,7 @@ def _resolve(text: str, host: Host, commands: tuple[str, ...]) -> str:
                       "$(dirname), $(cwd) or $(eval EXPR)")
         command = words[0]
         if command in commands:
-            value = _COMMANDS[command](host, command_text, list(words[1:]))
+            value = _COMMANDS[command](host, command_text, words[1:])
             resolved = resolved.replace(written, value)
     return resolved
 
@@ -69,7 +69,7 @@ def _commands(text: str) -> tuple[tuple[str, str, tuple[str, ...]], ...]:
     return tuple([(inner, f"$({inner})", tuple([w for w in inner.split(" ") if w])) for inner in collect(text)])
 
 
-def _arg(host: Host, text: str, args: list[str]) -> str:
+def _arg(host: Host, text: str, args: tuple[str, ...]) -> str:
     if not args:
         fail(f"$(arg var) must specify a variable name [{text}]")
     if len(args) > 1:
@@ -77,7 +77,7 @@ def _arg(host: Host, text: str, args: list[str]) -> str:
     return host.arg_value(args[0])
 
 
-def _env(host: Host, text: str, args: list[str]) -> str:
+def _env(host: Host, text: str, args: tuple[str, ...]) -> str:
     if len(args) != 1:
         fail(f"$(env var) command only accepts one argument [{text}]")
     value = host.getenv(args[0], required=True)
@@ -87,20 +87,20 @@ def _env(host: Host, text: str, args: list[str]) -> str:
     return value
 
 
-def _optenv(host: Host, text: str, args: list[str]) -> str:
+def _optenv(host: Host, text: str, args: tuple[str, ...]) -> str:
     if not args:
         fail(f"$(optenv var) must specify an environment variable [{text}]")
     value = host.getenv(args[0])
     return value if value is not None else " ".join(args[1:])
 
 
-def _find(host: Host, text: str, args: list[str]) -> str:
+def _find(host: Host, text: str, args: tuple[str, ...]) -> str:
     if len(args) != 1:
         fail(f"$(find pkg) accepts exactly one argument [{text}]")
     return host.find_package(args[0])
 
 
-def _dirname(host: Host, text: str, args: list[str]) -> str:
+def _dirname(host: Host, text: str, args: tuple[str, ...]) -> str:
     return host.current_dirname()
 
 
