@@ -816,12 +816,14 @@ class Expander:
 
 
 def _plan_of(node: Element) -> Any:
-    """plans.plan_of_subtree, with plans.py imported at the first plan (a run of a small
-    robot may never need one; a function of its own, so expand_children's frame stays as it is)."""
-    if subtree.written_elements(node) is None:
+    """The subtree's plans.WrittenPlan, or False when it has no written variant, with plans.py
+    imported at the first plan (a run of a small robot may never need one; a function of its
+    own, so expand_children's frame stays as it is)."""
+    elements = subtree.written_elements(node)
+    if elements is None:
         return False
-    from .plans import plan_of_subtree
-    return plan_of_subtree(node)
+    from .plans import written_plan
+    return written_plan(node, elements)
 
 
 class CallLayout:

@@ -16,8 +16,7 @@ if TYPE_CHECKING:
 
 from .dom import Element, Text, Written
 from .serializer import escape
-from .subtree import (_Template, _Writer, attribute_plan, evaluated_attribute, evaluated_text,
-                      written_elements)
+from .subtree import _Template, _Writer, attribute_plan, evaluated_attribute, evaluated_text
 
 
 class WrittenPlan:
@@ -72,13 +71,6 @@ class WrittenPlan:
 
 
 _HERE, _ATTRIBUTE, _TEXT = 0, 1, 2
-
-
-def plan_of_subtree(node: Element) -> WrittenPlan | bool:
-    """The WrittenPlan of a subtree, or False when it has no written variant (what the
-    expander keeps on the element, Element.read)."""
-    elements = written_elements(node)
-    return False if elements is None else written_plan(node, elements)
 
 
 def written_plan(node: Element, elements: int) -> WrittenPlan:

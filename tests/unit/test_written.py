@@ -169,8 +169,10 @@ def test_a_plan_is_made_only_for_a_subtree_with_a_written_variant() -> None:
                                                      f'<c y="${{3}}"><d z="${{4}}">${{5}}</d></c></r>')).root
     assert root is not None
     beside, plain = root.elements()
-    assert plans.plan_of_subtree(beside) is False   # an evaluated text beside an element
-    plan = plans.plan_of_subtree(plain)
+    assert subtree.written_elements(beside) is None   # an evaluated text beside an element
+    elements = subtree.written_elements(plain)
+    assert elements == 2
+    plan = plans.written_plan(plain, elements)
     assert isinstance(plan, plans.WrittenPlan) and plan.elements == 2
     assert plan.write("  ", "3", "4", "5") == '  <c y="3">\n    <d z="4">5</d>\n  </c>\n'
 
