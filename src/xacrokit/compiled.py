@@ -75,4 +75,6 @@ class Compiled:
         if self.code is None and make is not None:
             self.make = None
             self.code = make()
+            if self.code is not None:
+                self.run = None   # its closures are a third of what a compiled expression holds
         return self.code

@@ -174,7 +174,10 @@ class Policy:
         if (first_run is not self.run_token or compiled.uses >= INTERPRETED_USES) \
                 and compiled.materialize() is not None:
             return self.evaluate(compiled, scope)
-        result = compiled.run(scope, self.helpers)
+        run = compiled.run
+        if run is None:   # made into code since (by another thread's run)
+            return self.evaluate(compiled, scope)
+        result = run(scope, self.helpers)
         if compiled.guarded and type(result) is str and len(result) > self.limits.max_string:
             self._check_result(result)   # as for guarded code
         return result

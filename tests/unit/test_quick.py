@@ -400,3 +400,15 @@ def test_a_run_of_quick_expressions_does_not_set_up_the_ast(tmp_path: Any) -> No
         done = subprocess.run([sys.executable, "-c", script, document], capture_output=True,
                               text=True, check=True)
         assert done.stdout.split() == ["40", *loaded.split()]
+
+
+def test_a_compiled_expression_drops_its_tree_runner() -> None:
+    """Once made into code, an expression keeps no closures of its tree (a third of what it
+    holds) and gives the same value as before."""
+    compiled = compile_expression("i * 0.75 + d['k']['m'] - 1")
+    before = outcome(compiled)
+    assert compiled.run is not None
+    compiled.materialize()
+    assert compiled.code is not None and compiled.run is None
+    assert outcome(compiled) == before == ("value", "2.75")
+
