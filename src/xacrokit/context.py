@@ -17,7 +17,7 @@ from .dom import Document, Marker
 from .errors import Diagnostic, XacroError, did_you_mean, fail
 from .expressions import ExpressionError, compile_expression
 from .sandbox import Limits, Policy, SandboxError
-from .interpolate import eval_text
+from .interpolate import eval_planned, eval_text, leading_name, passed_through
 from .loader import parse_file, read_source
 from .namespace import PENDING, Namespace, make_run_names, run_globals, shared_callables
 from .packages import InvalidPackageName, PackageNotFound, PackageResolver
@@ -140,6 +140,13 @@ class Context:
 
     def eval_text(self, text: str, scope: Scope) -> Any:
         return eval_text(text, scope, self)
+
+    # what a chain of lazy properties needs of evaluation (symbols.Host): plain functions
+    leading_name = staticmethod(leading_name)
+    passed_through = staticmethod(passed_through)
+
+    def eval_planned(self, text: str, plan: Any, scope: Scope) -> Any:
+        return eval_planned(text, plan, scope, self)
 
     def text(self, value: Any) -> str:
         """An evaluated value as output text; refused (located by the caller) when too big."""

@@ -12,19 +12,19 @@ from __future__ import annotations
 import types
 
 from .quick import code_of, parse_quick, runner
+from .quick import leading_name as leading_name_of_tree
 from .compiled import HELPERS, KEYWORDS, Compiled, ExpressionError
 from .memo import memoised
 
-__all__ = ["HELPERS", "KEYWORDS", "Compiled", "ExpressionError", "compile_expression", "is_constant"]
+__all__ = ["HELPERS", "KEYWORDS", "Compiled", "ExpressionError", "compile_expression", "is_constant",
+           "leading_name"]
 
 
 @memoised(32768, second_use=True)
 def compile_expression(source: str) -> Compiled:
     """Parse, check and compile one expression (pure, hence memoised)."""
     text = source.strip()
-    if (text.isidentifier() and text.isascii() and not text.startswith("_")
-            and text not in KEYWORDS):
-        # a lone name, the most common expression: nothing to check or rewrite
+    if _lone_name(text):   # the most common expression: nothing to check or rewrite
         return Compiled(text, None, False, name=text)
     parsed = parse_quick(text)
     if parsed is not None:
@@ -32,6 +32,22 @@ def compile_expression(source: str) -> Compiled:
         return Compiled(text, None, guarded, run=runner(tree), make=lambda: code_of(tree, guarded))
     from .rewrite import compile_checked
     return compile_checked(source, text)
+
+
+def _lone_name(text: str) -> bool:
+    """A name that is looked up, not compiled (no keyword, nothing private)."""
+    return text.isidentifier() and text.isascii() and not text.startswith("_") and text not in KEYWORDS
+
+
+def leading_name(source: str) -> str | None:
+    """The name the compiled expression looks up before anything else, which could fail, call
+    a helper or be seen (quick.leading_name); None when a constant comes first, or when the
+    general compiler compiles it. Asked only by chains of lazy properties (symbols.Scope)."""
+    text = source.strip()
+    if _lone_name(text):
+        return text
+    parsed = parse_quick(text)
+    return None if parsed is None else leading_name_of_tree(parsed[0])
 
 
 def is_constant(source: str) -> bool:

@@ -8,6 +8,7 @@ if TYPE_CHECKING:
 
 from .errors import XacroError, did_you_mean
 from .expressions import ExpressionError, compile_expression
+from .expressions import leading_name as expression_leading_name
 from .sandbox import SandboxError, undefined_name
 from .lexer import ESCAPE, EXPR, EXTENSION, INVALID, TEXT, Token, lex
 from .memo import memoised
@@ -72,6 +73,46 @@ def eval_text(text: str, scope: Any, ctx: Any) -> Any:
     if size > policy.limits.max_string:
         return _joined(pieces, ctx)   # refused there
     return "".join(pieces)
+
+
+def leading_name(text: str) -> tuple[str | None, Token | None, Any]:
+    """(name, token, plan): the name eval_text(text) looks up before anything else happens
+    and the token holding it, the leading name of the text's first piece to evaluate
+    (expressions.leading_name), or (None, None, plan) when there is none (a text without a
+    plan, or with a `$(...)` or a constant first); `plan` is what eval_planned takes."""
+    if "$" not in text:
+        return None, None, None
+    plan = RECENT_PLANS[0].get(text)
+    if plan is None:
+        plan = plan_of(text)
+    first = plan
+    if plan is _GENERAL:
+        return None, None, plan
+    if type(plan) is not tuple:
+        first = next((part for part in plan if type(part) is not str), None)
+        if first is None:
+            return None, None, plan
+    compiled, token = first
+    if compiled is None:
+        return None, None, plan
+    name = compiled.name if compiled.name is not None else expression_leading_name(token.value)
+    return name, (token if name is not None else None), plan
+
+
+def eval_planned(text: str, plan: Any, scope: Any, ctx: Any) -> Any:
+    """eval_text(text) with its plan in hand (from leading_name; None: look it up): a lone
+    `${expr}` is evaluated as eval_text evaluates it, anything else by eval_text."""
+    if type(plan) is tuple:
+        return evaluate_compiled(plan[0], plan[1], scope, ctx)
+    return eval_text(text, scope, ctx)
+
+
+def passed_through(err: XacroError, token: Token) -> None:
+    """What becomes of an error raised by the lookup of a text's leading name (leading_name) on
+    its way out of eval_text: what _reraise does to it."""
+    _mark(err, token)
+    if not any(note.startswith("when evaluating expression") for note in err.notes):
+        err.notes.append(f"when evaluating expression '{token.value}'")
 
 
 def _substituted(token: Token, ctx: Any) -> str:
@@ -214,9 +255,7 @@ def evaluate_compiled(compiled: Any, token: Token, scope: Any, ctx: Any) -> Any:
 def _reraise(exc: Exception, compiled: Any, token: Token, scope: Any) -> NoReturn:
     """Raise what the failure of a compiled expression means to the user (called in its except)."""
     if isinstance(exc, XacroError):
-        _mark(exc, token)
-        if not any(note.startswith("when evaluating expression") for note in exc.notes):
-            exc.notes.append(f"when evaluating expression '{token.value}'")
+        passed_through(exc, token)
         raise exc
     if isinstance(exc, KeyError):
         if compiled.name is None:

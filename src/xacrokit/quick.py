@@ -411,6 +411,28 @@ class _Parser:
         return (_N_CONST, value, kind, token)
 
 
+# where each node's first evaluated operand is: a call's function, an item's or attribute's
+# value, a comparison's or operation's left side, a condition before either branch
+_FIRST_OPERAND = {_N_UNARY: 2, _N_NOT: 1, _N_BINOP: 2, _N_COMPARE: 2, _N_IF: 2, _N_CALL: 1,
+                  _N_ATTR: 1, _N_ITEM: 1}
+
+
+def leading_name(tree: Node) -> str | None:
+    """The name the tree's code looks up first, before any other operation (which could fail,
+    call a helper or be seen): the leftmost operand all the way down; None when the first
+    operand is a constant."""
+    while True:
+        tag = tree[0]
+        if tag == _N_NAME:
+            return tree[1]
+        if tag == _N_BOOL:
+            tree = tree[2][0]
+        elif tag in _FIRST_OPERAND:
+            tree = tree[_FIRST_OPERAND[tag]]
+        else:
+            return None
+
+
 def _number_kind_of(node: Node) -> int | None:
     """_INT or _FLOAT for a number constant's node, else None."""
     if node[0] == _N_CONST and node[2] in _NUMBERS:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
-    from typing import Any, Callable, Iterator
+    from typing import Any, Callable, Iterator, NoReturn
 
 from .errors import XacroError, fail
 from .locate import attribute_position
@@ -16,11 +16,13 @@ _MISSING = object()
 class Unevaluated:
     """A property value kept as text until first use (xacro's default lazy evaluation)."""
 
-    __slots__ = ("text", "where")
+    __slots__ = ("text", "where", "leading")
 
     def __init__(self, text: str, where: Any = None) -> None:
         self.text = text
         self.where = where   # (defining element, attribute name), for messages
+        # Host.leading_name(text), once a chain of properties has asked (Scope._resolve_chain)
+        self.leading: Any = _MISSING
 
     def position(self, span: Any = None) -> Any:
         if self.where is None:
@@ -47,6 +49,19 @@ class Host:
         raise NotImplementedError
 
     def on_define(self, scope: Scope, key: str, value: Any, where: Any) -> None:   # pragma: no cover
+        raise NotImplementedError
+
+    def leading_name(self, text: str) -> tuple[str | None, Any, Any]:   # pragma: no cover
+        """(name, token, plan): the name eval_text(text) looks up before anything else (or
+        None), the token holding it, and the text's plan for eval_planned."""
+        raise NotImplementedError
+
+    def eval_planned(self, text: str, plan: Any, scope: Scope) -> Any:   # pragma: no cover
+        """eval_text(text, scope) with the plan leading_name gave (None: not at hand)."""
+        raise NotImplementedError
+
+    def passed_through(self, err: XacroError, token: Any) -> None:   # pragma: no cover
+        """What eval_text does to an error raised by the lookup of its leading name."""
         raise NotImplementedError
 
 
@@ -169,36 +184,38 @@ class Scope(dict):
     def own(self, key: str) -> bool:
         return dict.__contains__(self, key)
 
+    def _holder(self, key: str) -> tuple[Any, Any]:
+        """The scope in which a lookup of `key` (__getitem__) finds it, and what it finds there,
+        unresolved; (None, None) for a global or an unknown name. The same walk as
+        __getitem__'s, which keeps its own copy: it is the hottest lookup of a run."""
+        owners = self.owners
+        if owners is not None and key not in owners:
+            return None, None
+        fills = self.host.scope_fills if owners is not None else -2
+        scope: Any = self
+        get = dict.get
+        while True:
+            value = get(scope, key, _MISSING)
+            if value is not _MISSING:
+                return scope, value
+            scope = scope.up if scope.up_fills == fills else scope.parent
+            if type(scope) is not Scope:
+                return None, None
+
     def _resolve(self, key: str, lazy: Unevaluated) -> Any:
         if key in self.resolving:
-            chain = list(self.resolving)
-            cycle = chain[chain.index(key):] + [key]
-            notes = []
-            for name in cycle[:-1]:
-                value = dict.get(self, name)
-                where = value.position() if type(value) is Unevaluated else None
-                notes.append(f"'{name}' is defined at {where} as \"{getattr(value, 'text', value)}\""
-                             if where else f"'{name}' is \"{getattr(value, 'text', value)}\"")
-            first = dict.get(self, cycle[0])
-            fail(f"circular variable definition: {' -> '.join(cycle)}",
-                 first.position() if type(first) is Unevaluated else None, notes=notes,
-                 hint='Consider disabling lazy evaluation via lazy_eval="false"')
+            self._circular(key)
         host = self.host
         if host.property_depth >= host.options.max_property_depth:
-            fail(f"properties refer to each other more than {host.options.max_property_depth} deep "
-                 f"(evaluating '{key}')", lazy.position(),
-                 hint="raise the limit with --max-property-depth N")
+            _too_deep(key, lazy, host)
+        if host.property_depth >= CHAIN_DEPTH and not host.watching:
+            return self._resolve_chain(key, lazy)
         host.property_depth += 1
         self.resolving[key] = None
         try:
             value = literal(host.eval_text(lazy.text, self))
         except XacroError as err:
-            if err.pos is None and lazy.where is not None:
-                err.pos = lazy.position(err.span)
-                err.notes.append(f"while evaluating property '{key}'")
-                err.via_property = True
-            elif err.via_property:
-                err.notes.append(f"while evaluating property '{key}'")
+            _note_property(err, key, lazy)
             raise
         finally:
             del self.resolving[key]
@@ -207,6 +224,77 @@ class Scope(dict):
         if host.watching:
             host.on_use(self, key, value)
         return value
+
+    def _resolve_chain(self, key: str, lazy: Unevaluated) -> Any:
+        """_resolve of a property deep in a chain, each property using the next one first
+        (`p2 = ${p1 + 1}`, `p1 = ${p0 + 1}`), without recursion: the properties the chain goes
+        through are found first, each marked as being resolved (and counted) as its evaluation
+        would mark it, then evaluated from the far end on. Each one's evaluation then starts by
+        looking up the next one's value, where recursion would have resolved it: nothing else
+        happens before that lookup (interpolate.leading_name), so the values, the order of all
+        that is seen and every error are those of recursion."""
+        host = self.host
+        limit = host.options.max_property_depth
+        leading_name = host.leading_name
+        levels: list[tuple[Scope, str, Unevaluated, Any, Any]] = []   # (scope, key, lazy, token, plan)
+        scope = self
+        while True:   # `key` passed _resolve's checks in `scope`
+            host.property_depth += 1
+            scope.resolving[key] = None
+            leading, plan = lazy.leading, None
+            if leading is _MISSING:   # a pure function of the text, which never changes
+                name, token, plan = leading_name(lazy.text)
+                leading = lazy.leading = (name, token) if name is not None else None
+            levels.append((scope, key, lazy, leading[1] if leading else None, plan))
+            if leading is None:
+                break
+            holder, value = scope._holder(leading[0])
+            if (type(value) is not Unevaluated or leading[0] in holder.resolving
+                    or host.property_depth >= limit):
+                break   # the lookup finds a value, or fails as _resolve would
+            scope, key, lazy = holder, leading[0], value
+        value = None
+        eval_text, eval_planned = host.eval_text, host.eval_planned
+        for index in range(len(levels) - 1, -1, -1):
+            scope, key, lazy, _, plan = levels[index]
+            try:
+                value = literal(eval_text(lazy.text, scope) if plan is None
+                                else eval_planned(lazy.text, plan, scope))
+            except BaseException as err:
+                self._unwind_chain(err, levels, index)
+                raise
+            del scope.resolving[key]
+            host.property_depth -= 1
+            dict.__setitem__(scope, key, value)
+        return value
+
+    @staticmethod
+    def _unwind_chain(err: BaseException, levels: list[tuple[Any, ...]], failed: int) -> None:
+        """What the error of the chain's level `failed` meets on its way out through the levels
+        that use it, as it would through their evaluations by recursion."""
+        host = levels[0][0].host
+        for index in range(failed, -1, -1):
+            scope, key, lazy, token, _ = levels[index]
+            if isinstance(err, XacroError):
+                if index < failed:
+                    host.passed_through(err, token)
+                _note_property(err, key, lazy)
+            del scope.resolving[key]
+            host.property_depth -= 1
+
+    def _circular(self, key: str) -> NoReturn:
+        chain = list(self.resolving)
+        cycle = chain[chain.index(key):] + [key]
+        notes = []
+        for name in cycle[:-1]:
+            value = dict.get(self, name)
+            where = value.position() if type(value) is Unevaluated else None
+            notes.append(f"'{name}' is defined at {where} as \"{getattr(value, 'text', value)}\""
+                         if where else f"'{name}' is \"{getattr(value, 'text', value)}\"")
+        first = dict.get(self, cycle[0])
+        fail(f"circular variable definition: {' -> '.join(cycle)}",
+             first.position() if type(first) is Unevaluated else None, notes=notes,
+             hint='Consider disabling lazy evaluation via lazy_eval="false"')
 
     # -- definition -----------------------------------------------------------------------
 
@@ -289,6 +377,27 @@ class Scope(dict):
     # dict's C methods would bypass lookups; keep the few that make sense for users.
     def get(self, key: str, default: Any = None) -> Any:   # type: ignore[override]
         return self.lookup(key, default)
+
+
+# A chain of lazy properties is resolved by recursion this deep, and from there on by
+# Scope._resolve_chain: no deeper stack, whatever the chain's length.
+CHAIN_DEPTH = 64
+
+
+def _too_deep(key: str, lazy: Unevaluated, host: Any) -> NoReturn:
+    fail(f"properties refer to each other more than {host.options.max_property_depth} deep "
+         f"(evaluating '{key}')", lazy.position(), hint="raise the limit with --max-property-depth N")
+
+
+def _note_property(err: XacroError, key: str, lazy: Unevaluated) -> None:
+    """What an error met while evaluating lazy property `key` gets on its way out: the
+    property's place if it has none, else a note (for each property it passes through)."""
+    if err.pos is None and lazy.where is not None:
+        err.pos = lazy.position(err.span)
+        err.notes.append(f"while evaluating property '{key}'")
+        err.via_property = True
+    elif err.via_property:
+        err.notes.append(f"while evaluating property '{key}'")
 
 
 def typed(text: str, where: Any) -> Any:

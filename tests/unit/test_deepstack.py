@@ -26,8 +26,10 @@ def robot(body: str) -> str:
 
 
 def deep_chain(levels: int) -> str:
-    """A lazy property chain `levels` deep: far beyond an ordinary recursion limit."""
-    chain = "".join(f'<xacro:property name="p{i}" value="${{p{i - 1} + 1}}"/>' for i in range(1, levels + 1))
+    """A lazy property chain `levels` deep, resolved by recursion far beyond an ordinary
+    recursion limit: each expression starts with a constant, so it has no leading name for
+    symbols.Scope._resolve_chain to go by."""
+    chain = "".join(f'<xacro:property name="p{i}" value="${{1 + p{i - 1}}}"/>' for i in range(1, levels + 1))
     return f'<xacro:property name="p0" value="0"/>{chain}<a v="${{p{levels}}}"/>'
 
 
@@ -76,6 +78,16 @@ def test_a_deep_run_is_done_again_on_a_big_stack(threads_used: list[int]) -> Non
     assert threads_used[0] == _thread.get_ident() and threads_used[1] != _thread.get_ident()
     assert len(threads_used) == 2
     assert sys.getrecursionlimit() == limit and gc.isenabled()
+
+
+def test_a_chain_of_leading_names_needs_no_big_stack(threads_used: list[int]) -> None:
+    """A chain whose every property starts by using the next one (`${p1 + 1}`) is resolved
+    from its far end, without recursion (symbols.Scope._resolve_chain): however long, its run
+    is done once, on the caller's own stack."""
+    chain = "".join(f'<xacro:property name="p{i}" value="${{p{i - 1} + 1}}"/>' for i in range(1, 20001))
+    text = robot(f'<xacro:property name="p0" value="0"/>{chain}<a v="${{p20000}}"/>')
+    assert '<a v="20000"/>' in process_string(text)
+    assert threads_used == [_thread.get_ident()]
 
 
 def test_a_high_recursion_limit_goes_to_the_big_stack_at_once(threads_used: list[int]) -> None:

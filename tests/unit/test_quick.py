@@ -16,7 +16,8 @@ from hypothesis import strategies as st
 
 from xacrokit.compiled import HELPERS, INTERPRETED_USES, Compiled, ExpressionError
 from xacrokit.expressions import compile_expression, is_constant
-from xacrokit.quick import MAX_LENGTH, code_of, parse_quick, quick_source, runner
+from xacrokit.expressions import leading_name as expression_leading_name
+from xacrokit.quick import MAX_LENGTH, code_of, leading_name, parse_quick, quick_source, runner
 from xacrokit.rewrite import checked_tree, compile_checked
 from xacrokit.sandbox import Limits, Policy, SandboxError
 
@@ -402,6 +403,52 @@ def test_a_run_of_quick_expressions_does_not_set_up_the_ast(tmp_path: Any) -> No
         assert done.stdout.split() == ["40", *loaded.split()]
 
 
+class _FirstLookup(Exception):
+    """Raised by the scope below at the first name an expression looks up."""
+
+
+class _StopAtFirstLookup(dict):
+    def __getitem__(self, key: str) -> Any:
+        raise _FirstLookup(key)
+
+
+def first_lookup(compiled: Compiled, policy: Policy) -> str | None:
+    """The first name the expression looks up (nothing it does before fails or is seen)."""
+    scope = _StopAtFirstLookup(__builtins__={})
+    try:
+        policy.evaluate(compiled, scope)
+    except _FirstLookup as stop:
+        return str(stop.args[0])
+    return None
+
+
+@pytest.mark.parametrize("text", [t for t in ACCEPTED if parse_quick(t) is not None])
+def test_the_leading_name_is_what_the_tree_and_the_code_look_up_first(text: str) -> None:
+    """What a chain of lazy properties relies on (symbols.Scope._resolve_chain): when the
+    quick compiler names a leading name, evaluating the expression, from its tree or as code,
+    starts by looking that name up: nothing is computed, called or raised before it."""
+    tree, guarded = parse_quick(text)
+    leading = leading_name(tree)
+    if leading is None:
+        return
+    from_tree = Compiled(text, None, guarded, run=runner(tree))
+    as_code = Compiled(text, code_of(tree, guarded), guarded)
+    assert first_lookup(from_tree, Policy()) == leading, text
+    assert first_lookup(as_code, Policy()) == leading, text
+    assert expression_leading_name(text) == leading
+
+
+@pytest.mark.parametrize("text, leading", [
+    ("a", "a"), ("a + 1", "a"), ("a.b(c)", "a"), ("f(x)[0]", "f"), ("-a * b", "a"),
+    ("not a or b", "a"), ("x if c else y", "c"), ("a < b < c", "a"), ("s.count('a') > n", "s"),
+    ("1 + a", None), ("'x' + s", None), ("(2 * 3) + a", None), ("2", None),
+])
+def test_leading_names_of_usual_shapes(text: str, leading: str | None) -> None:
+    """The leftmost operand all the way down: a condition before its branches, a call's
+    function before its arguments; none when a constant comes first."""
+    assert expression_leading_name(text) == leading
+
+
 def test_a_compiled_expression_drops_its_tree_runner() -> None:
     """Once made into code, an expression keeps no closures of its tree (a third of what it
     holds) and gives the same value as before."""
@@ -412,3 +459,20 @@ def test_a_compiled_expression_drops_its_tree_runner() -> None:
     assert compiled.code is not None and compiled.run is None
     assert outcome(compiled) == before == ("value", "2.75")
 
+
+@settings(max_examples=1500, deadline=None)
+@given(SOUP)
+def test_the_leading_name_of_any_quick_expression_is_looked_up_first(soup: list) -> None:
+    """The same as the listed shapes, for whatever the token soup makes that the quick
+    compiler reads."""
+    text = "".join(piece + space for piece, space in soup).strip()
+    parsed = parse_quick(text)
+    if parsed is None or leading_name(parsed[0]) is None:
+        return
+    tree, guarded = parsed
+    code = code_of(tree, guarded)
+    variants = [Compiled(text, None, guarded, run=runner(tree))]
+    if code is not None:
+        variants.append(Compiled(text, code, guarded))
+    for compiled in variants:
+        assert first_lookup(compiled, Policy()) == leading_name(tree), text

@@ -4,16 +4,19 @@ from __future__ import annotations
 
 import math
 import re
+import sys
 from typing import Any
 
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from xacrokit import symbols
+from xacrokit.api import process_string
 from xacrokit.dom import Element
 from xacrokit.errors import XacroError
 from xacrokit.source import Pos, SourceFile
-from xacrokit.symbols import Scope, Unevaluated, boolean, literal
+from xacrokit.symbols import CHAIN_DEPTH, Scope, Unevaluated, boolean, literal
 
 _REF = re.compile(r"\$\{(\w+)\}")
 
@@ -46,6 +49,17 @@ class FakeHost:
 
     def warn(self, message: str) -> None:
         self.warnings.append(message)
+
+    def leading_name(self, text: str) -> tuple[str | None, str | None, Any]:
+        # the first `${name}` is looked up before anything else (see eval_text)
+        first = _REF.search(text)
+        return (first.group(1), first.group(0), None) if first else (None, None, None)
+
+    def eval_planned(self, text: str, plan: Any, scope: Scope) -> Any:
+        return self.eval_text(text, scope)
+
+    def passed_through(self, err: XacroError, token: Any) -> None:
+        err.notes.append(f"through {token}")
 
     def on_use(self, scope: Scope, key: str, value: Any) -> None:
         self.uses.append((scope, key, value))
@@ -611,3 +625,166 @@ def test_literal_is_its_definition_on_every_short_text() -> None:
             expected, value = _literal_by_definition(text), literal(text)
             assert type(value) is type(expected), text
             assert value == expected or (value != value and expected != expected), text
+
+
+# -- chains of lazy properties ------------------------------------------------------------------
+
+def lazy_chain(scope: Scope, length: int, last: str = "0") -> None:
+    """p0 = last, p1 = ${p0}, ..., p{length} = ${p{length-1}} (all lazy)."""
+    scope.define("p0", last, lazy=True)
+    for i in range(1, length + 1):
+        scope.define(f"p{i}", f"${{p{i - 1}}}", lazy=True)
+
+
+def test_a_chain_deeper_than_the_recursion_limit_resolves() -> None:
+    """Beyond symbols.CHAIN_DEPTH a chain is resolved from its far end without recursion: a
+    chain much longer than the interpreter's recursion limit resolves, and leaves nothing
+    marked as being resolved behind."""
+    host = FakeHost(max_property_depth=100_000)
+    scope = Scope({}, host)
+    length = 5 * sys.getrecursionlimit()
+    lazy_chain(scope, length, last="7")
+    assert scope[f"p{length}"] == 7
+    assert host.property_depth == 0 and scope.resolving == {}
+    evaluated = [text for text, _ in host.evaluated]
+    assert len(evaluated) == length and evaluated[CHAIN_DEPTH] == "${p0}"
+
+
+def test_a_chain_is_evaluated_from_its_far_end() -> None:
+    """Past CHAIN_DEPTH each property is evaluated once, the farthest first, each finding the
+    next one's value already there."""
+    host = FakeHost(max_property_depth=1000)
+    scope = Scope({}, host)
+    length = CHAIN_DEPTH + 40
+    lazy_chain(scope, length, last="7")
+    assert scope[f"p{length}"] == 7
+    texts = [text for text, _ in host.evaluated]
+    assert sorted(texts) == sorted(f"${{p{i}}}" for i in range(length))   # each once
+    # the first CHAIN_DEPTH by recursion (outermost first), the rest from the far end
+    assert texts[:CHAIN_DEPTH] == [f"${{p{length - 1 - i}}}" for i in range(CHAIN_DEPTH)]
+    assert texts[CHAIN_DEPTH:] == [f"${{p{i}}}" for i in range(length - CHAIN_DEPTH)]
+
+
+def test_an_error_at_the_far_end_of_a_chain_passes_through_every_level() -> None:
+    """The error meets each property that uses it on its way out, as through recursion: here
+    the host's mark of each lookup it passes, and the resolution state is cleaned up."""
+    host = FakeHost(max_property_depth=1000)
+    scope = Scope({}, host)
+    length = CHAIN_DEPTH + 10
+
+    scope.define("p0", "${missing}", lazy=True)
+    for i in range(1, length + 1):
+        scope.define(f"p{i}", f"${{p{i - 1}}}", lazy=True)
+    scope.define("missing", "${boom}", lazy=True)
+
+    def eval_text(text: str, where: Scope) -> Any:
+        if text == "${boom}":
+            raise XacroError("boom")
+        return FakeHost.eval_text(host, text, where)
+
+    host.eval_text = eval_text   # type: ignore[method-assign]
+    with pytest.raises(XacroError) as info:
+        scope[f"p{length}"]
+    # every level but the one that raised (`missing`) and the recursion's notes its lookup
+    assert info.value.notes.count("through ${boom}") == 0
+    assert info.value.notes.count("through ${missing}") == 1
+    passed = [note for note in info.value.notes if note.startswith("through ${p")]
+    assert len(passed) == length - CHAIN_DEPTH
+    assert host.property_depth == 0 and scope.resolving == {}
+
+
+def test_a_chain_past_the_depth_limit_is_refused_as_by_recursion() -> None:
+    """The depth limit counts every property of the chain, resolved by recursion or not."""
+    host = FakeHost(max_property_depth=CHAIN_DEPTH + 20)
+    scope = Scope({}, host)
+    lazy_chain(scope, CHAIN_DEPTH + 40)
+    with pytest.raises(XacroError, match=f"more than {CHAIN_DEPTH + 20} deep \\(evaluating 'p20'\\)"):
+        scope[f"p{CHAIN_DEPTH + 40}"]
+    assert host.property_depth == 0 and scope.resolving == {}
+
+
+def test_a_cycle_deep_in_a_chain_names_the_whole_cycle() -> None:
+    host = FakeHost(max_property_depth=1000)
+    scope = Scope({}, host)
+    length = CHAIN_DEPTH + 30
+    lazy_chain(scope, length, last=f"${{p{length}}}")
+    with pytest.raises(XacroError) as info:
+        scope[f"p{length}"]
+    names = " -> ".join([f"p{length}"] + [f"p{i}" for i in range(length - 1, -1, -1)] + [f"p{length}"])
+    assert info.value.message == f"circular variable definition: {names}"
+    assert host.property_depth == 0 and scope.resolving == {}
+
+
+def test_a_chain_through_enclosing_scopes_resolves_each_in_its_own() -> None:
+    """Each property of a chain is evaluated in the scope that defined it, wherever the chain
+    was entered from."""
+    host = FakeHost(max_property_depth=1000)
+    top = Scope({}, host)
+    lazy_chain(top, CHAIN_DEPTH + 20, last="x")
+    inner = Scope(Scope(top))
+    inner.define("q", f"${{p{CHAIN_DEPTH + 20}}}", lazy=True)
+    assert inner["q"] == "x"
+    assert {id(where) for text, where in host.evaluated if text != f"${{p{CHAIN_DEPTH + 20}}}"} \
+        == {id(top)}
+    assert top.own(f"p{CHAIN_DEPTH}") and not inner.own(f"p{CHAIN_DEPTH}")
+
+
+# -- the same chains through the whole processor: resolved from the far end, or by recursion ----
+
+HEAD = '<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+SHAPES = ["${P + 1}", "${-P}", "${P if P > 0 else 1 - P}", "${fabs(P)}", "${P}", "${[P, 1][0]}",
+          "${P * 1.5}", "${int(P) % 7}", "${(P) - 2}", "${float(P)}"]
+
+
+def chain_document(length: int, first: str = "3", shapes: list[str] = SHAPES, use: str | None = None,
+                   inserts: dict[int, str] | None = None) -> str:
+    lines = [HEAD, f'  <xacro:property name="p0" value="{first}"/>\n']
+    for i in range(1, length + 1):
+        shape = (inserts or {}).get(i, shapes[i % len(shapes)])
+        lines.append(f'  <xacro:property name="p{i}" value="{shape.replace("P", f"p{i - 1}")}"/>\n')
+    lines.append(use or f'  <link name="l${{p{length}}}"/>\n')
+    lines.append("</robot>\n")
+    return "".join(lines)
+
+
+def outcome_with(document: str, chain_depth: int, monkeypatch: pytest.MonkeyPatch,
+                 **settings: Any) -> str:
+    """The output text, or the whole error as the command prints it, with chains resolved
+    from the far end beyond `chain_depth`."""
+    monkeypatch.setattr(symbols, "CHAIN_DEPTH", chain_depth)
+    try:
+        return process_string(document, "robot.xacro", **settings)
+    except XacroError as err:
+        return "error: " + err.render()
+
+
+CHAINS = {
+    "mixed shapes": chain_document(150),
+    "text pieces": chain_document(120, shapes=["a${P}", "${P}b", "${P}"], first="x"),
+    "unknown name at the far end": chain_document(150, first="${lenght + 1}"),
+    "error half way": chain_document(150, inserts={75: "${P / 0}"}),
+    "type error half way": chain_document(150, inserts={80: "${P + 'a'}"}),
+    "cycle": chain_document(150, first="${p150 + 1}"),
+    "a global function first": chain_document(130, shapes=["${fabs(P) + 1}", "${P + 1}"]),
+    "used in a macro": chain_document(140, use=(
+        '  <xacro:macro name="m" params="a"><xacro:property name="q" value="${a + p140}"/>'
+        '<link name="${q}"/></xacro:macro>\n  <xacro:m a="${p70}"/>\n')),
+}
+
+
+@pytest.mark.parametrize("name", CHAINS)
+def test_a_long_chain_gives_what_recursion_gives(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Outputs and errors (place, quoted line, notes) are those of plain recursion, whether a
+    chain is resolved from its far end from the first property on or past CHAIN_DEPTH."""
+    document = CHAINS[name]
+    by_recursion = outcome_with(document, 10 ** 9, monkeypatch)
+    assert outcome_with(document, 0, monkeypatch) == by_recursion
+    assert outcome_with(document, 2, monkeypatch) == by_recursion
+    assert ("error" in name or "cycle" in name or "unknown" in name) == by_recursion.startswith("error: ")
+
+
+def test_the_depth_limit_is_met_where_recursion_meets_it(monkeypatch: pytest.MonkeyPatch) -> None:
+    document = chain_document(150)
+    by_recursion = outcome_with(document, 10 ** 9, monkeypatch, max_property_depth=100)
+    assert "properties refer to each other more than 100 deep" in by_recursion
+    assert outcome_with(document, 0, monkeypatch, max_property_depth=100) == by_recursion

@@ -1,0 +1,76 @@
+<?xml version="1.0"?>
+<robot name="chain" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:property name="width" value="0.2"/>
+  <xacro:property name="p0" value="${width * 10}"/>
+  <xacro:property name="p1" value="${p0 + 1}"/>
+  <xacro:property name="p2" value="${p1 + 1}"/>
+  <xacro:property name="p3" value="${p2 + 1}"/>
+  <xacro:property name="p4" value="${p3 + 1}"/>
+  <xacro:property name="p5" value="${p4 / (width - 0.2)}"/>
+  <xacro:property name="p6" value="${p5 + 1}"/>
+  <xacro:property name="p7" value="${p6 + 1}"/>
+  <xacro:property name="p8" value="${p7 + 1}"/>
+  <xacro:property name="p9" value="${p8 + 1}"/>
+  <xacro:property name="p10" value="${p9 + 1}"/>
+  <xacro:property name="p11" value="${p10 + 1}"/>
+  <xacro:property name="p12" value="${p11 + 1}"/>
+  <xacro:property name="p13" value="${p12 + 1}"/>
+  <xacro:property name="p14" value="${p13 + 1}"/>
+  <xacro:property name="p15" value="${p14 + 1}"/>
+  <xacro:property name="p16" value="${p15 + 1}"/>
+  <xacro:property name="p17" value="${p16 + 1}"/>
+  <xacro:property name="p18" value="${p17 + 1}"/>
+  <xacro:property name="p19" value="${p18 + 1}"/>
+  <xacro:property name="p20" value="${p19 + 1}"/>
+  <xacro:property name="p21" value="${p20 + 1}"/>
+  <xacro:property name="p22" value="${p21 + 1}"/>
+  <xacro:property name="p23" value="${p22 + 1}"/>
+  <xacro:property name="p24" value="${p23 + 1}"/>
+  <xacro:property name="p25" value="${p24 + 1}"/>
+  <xacro:property name="p26" value="${p25 + 1}"/>
+  <xacro:property name="p27" value="${p26 + 1}"/>
+  <xacro:property name="p28" value="${p27 + 1}"/>
+  <xacro:property name="p29" value="${p28 + 1}"/>
+  <xacro:property name="p30" value="${p29 + 1}"/>
+  <xacro:property name="p31" value="${p30 + 1}"/>
+  <xacro:property name="p32" value="${p31 + 1}"/>
+  <xacro:property name="p33" value="${p32 + 1}"/>
+  <xacro:property name="p34" value="${p33 + 1}"/>
+  <xacro:property name="p35" value="${p34 + 1}"/>
+  <xacro:property name="p36" value="${p35 + 1}"/>
+  <xacro:property name="p37" value="${p36 + 1}"/>
+  <xacro:property name="p38" value="${p37 + 1}"/>
+  <xacro:property name="p39" value="${p38 + 1}"/>
+  <xacro:property name="p40" value="${p39 + 1}"/>
+  <xacro:property name="p41" value="${p40 + 1}"/>
+  <xacro:property name="p42" value="${p41 + 1}"/>
+  <xacro:property name="p43" value="${p42 + 1}"/>
+  <xacro:property name="p44" value="${p43 + 1}"/>
+  <xacro:property name="p45" value="${p44 + 1}"/>
+  <xacro:property name="p46" value="${p45 + 1}"/>
+  <xacro:property name="p47" value="${p46 + 1}"/>
+  <xacro:property name="p48" value="${p47 + 1}"/>
+  <xacro:property name="p49" value="${p48 + 1}"/>
+  <xacro:property name="p50" value="${p49 + 1}"/>
+  <xacro:property name="p51" value="${p50 + 1}"/>
+  <xacro:property name="p52" value="${p51 + 1}"/>
+  <xacro:property name="p53" value="${p52 + 1}"/>
+  <xacro:property name="p54" value="${p53 + 1}"/>
+  <xacro:property name="p55" value="${p54 + 1}"/>
+  <xacro:property name="p56" value="${p55 + 1}"/>
+  <xacro:property name="p57" value="${p56 + 1}"/>
+  <xacro:property name="p58" value="${p57 + 1}"/>
+  <xacro:property name="p59" value="${p58 + 1}"/>
+  <xacro:property name="p60" value="${p59 + 1}"/>
+  <xacro:property name="p61" value="${p60 + 1}"/>
+  <xacro:property name="p62" value="${p61 + 1}"/>
+  <xacro:property name="p63" value="${p62 + 1}"/>
+  <xacro:property name="p64" value="${p63 + 1}"/>
+  <xacro:property name="p65" value="${p64 + 1}"/>
+  <xacro:property name="p66" value="${p65 + 1}"/>
+  <xacro:property name="p67" value="${p66 + 1}"/>
+  <xacro:property name="p68" value="${p67 + 1}"/>
+  <xacro:property name="p69" value="${p68 + 1}"/>
+  <xacro:property name="p70" value="${p69 + 1}"/>
+  <link name="link_${p70}"/>
+</robot>
