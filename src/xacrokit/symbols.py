@@ -21,7 +21,8 @@ class Unevaluated:
     def __init__(self, text: str, where: Any = None) -> None:
         self.text = text
         self.where = where   # (defining element, attribute name), for messages
-        # Host.leading_name(text), once a chain of properties has asked (Scope._resolve_chain)
+        # Host.leading_name(text) (with the text's plan), once a chain of properties has
+        # asked (Scope._resolve_chain)
         self.leading: Any = _MISSING
 
     def position(self, span: Any = None) -> Any:
@@ -241,18 +242,17 @@ class Scope(dict):
         while True:   # `key` passed _resolve's checks in `scope`
             host.property_depth += 1
             scope.resolving[key] = None
-            leading, plan = lazy.leading, None
+            leading = lazy.leading
             if leading is _MISSING:   # a pure function of the text, which never changes
-                name, token, plan = leading_name(lazy.text)
-                leading = lazy.leading = (name, token) if name is not None else None
-            levels.append((scope, key, lazy, leading[1] if leading else None, plan))
-            if leading is None:
+                leading = lazy.leading = leading_name(lazy.text)
+            name, token, plan = leading
+            levels.append((scope, key, lazy, token, plan))
+            if name is None:
                 break
-            holder, value = scope._holder(leading[0])
-            if (type(value) is not Unevaluated or leading[0] in holder.resolving
-                    or host.property_depth >= limit):
+            holder, value = scope._holder(name)
+            if type(value) is not Unevaluated or name in holder.resolving or host.property_depth >= limit:
                 break   # the lookup finds a value, or fails as _resolve would
-            scope, key, lazy = holder, leading[0], value
+            scope, key, lazy = holder, name, value
         value = None
         eval_text, eval_planned = host.eval_text, host.eval_planned
         for index in range(len(levels) - 1, -1, -1):
