@@ -263,12 +263,16 @@ class Expander:
                 name, value, default, remove, scope, lazy = self.attributes(
                     node, ["name"], ["value", "default", "remove", "scope", "lazy_eval"])
                 self._property(node, symbols, name, value, default, remove, scope, lazy)
-                if node.read is True and len(node.attrs) == 2 and value is not None and "$" not in name:
-                    # nothing but a valid name and a value, and a parsed tag's attributes never
-                    # change: next time it is what _property did for it, without the checks,
-                    # its value typed already (a pure function of the text)
-                    where = (node, "value")
-                    node.read = (name, typed(value, where), where)
+                if node.read is True and "$" not in name:
+                    # nothing but a valid name and a value (or, for a block property, nothing
+                    # but the name), and a parsed tag's attributes never change: next time it
+                    # is what _property did for it, without the checks, its value typed already
+                    # (a pure function of the text; a block's value is the tag itself)
+                    if len(node.attrs) == 2 and value is not None:
+                        where = (node, "value")
+                        node.read = (name, typed(value, where), where)
+                    elif len(node.attrs) == 1:
+                        node.read = ("**" + name, node, (node, "default"))
         except XacroError as err:
             raise self._place(err, node.pos)
         self.wrote_nothing(container.children, has_next)

@@ -182,10 +182,38 @@ def test_only_a_parsed_tag_with_just_a_plain_name_and_a_value_is_noted_as_plain(
     expand_string(text, "plain-notes.xacro")
     tags = loader.parse_shared(SourceFile("plain-notes.xacro", text)).root.children
     notes = [t.read for t in tags]
-    assert notes[1:] == [True, True, True, True]
+    assert notes[1:4] == [True, True, True]
     # the name, the value as define() stores it (typed once: a text kept unevaluated), where
     name, stored, where = notes[0]
     assert (name, type(stored).__name__, stored.text, where) == ("a", "Unevaluated", "${1}", (tags[0], "value"))
+    # a block property with nothing but its name: its stored name and the tag itself
+    assert notes[4] == ("**e", tags[4], (tags[4], "default"))
+
+
+def test_only_a_block_property_with_just_a_plain_name_is_noted() -> None:
+    """A block property with another attribute, or a name with `${}`, keeps the whole handler."""
+    from xacrokit import loader
+    from xacrokit.source import SourceFile
+    text = robot('<xacro:property name="a" scope="global"><x/></xacro:property>'
+                 '<xacro:property name="${\'b\'}"><x/></xacro:property>'
+                 '<xacro:property name="c" remove=""><x/></xacro:property>')
+    expand_string(text, "block-notes.xacro")
+    tags = loader.parse_shared(SourceFile("block-notes.xacro", text)).root.children
+    assert [t.read for t in tags] == [True, True, True]
+
+
+def test_a_noted_block_property_inserts_the_same_at_every_use() -> None:
+    """The noted block is what the handler stored: inserted, shadowed in a macro, and no
+    warning for a block named like a global (it is stored as `**pi`)."""
+    body = ('<xacro:property name="pi"><x/></xacro:property>'
+            '<xacro:property name="blk"><a v="${1+1}"/></xacro:property>'
+            '<xacro:macro name="m"><xacro:property name="blk"><b/></xacro:property>'
+            '<xacro:insert_block name="blk"/></xacro:macro>'
+            '<xacro:insert_block name="blk"/><xacro:m/><xacro:m/><xacro:insert_block name="blk"/>')
+    first = out(body)
+    for _ in range(2):   # later runs share the parsed tree and its notes
+        assert out(body) == first == inner('<a v="2"/>', "<b/>", "<b/>", '<a v="2"/>')
+        assert warnings_of(body) == []
 
 
 def test_a_plain_property_defines_the_same_at_every_use() -> None:
