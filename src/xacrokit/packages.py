@@ -9,14 +9,16 @@ if TYPE_CHECKING:
 
 RESOURCE_INDEX = os.path.join("share", "ament_index", "resource_index", "packages")
 _NAME_START = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789")
-_NAME_CHARS = _NAME_START | {"_", "-"}
+_NAME_CHARS = "".join(sorted(_NAME_START)) + "_-"
 _SKIP_MARKERS = ("CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE")
 MAX_SCAN_DEPTH = 8
 
 
 def valid_package_name(name: str) -> bool:
     """Two or more ASCII letters, digits, '_' or '-', not starting with '_' or '-' (ament's rule)."""
-    return len(name) >= 2 and name[0] in _NAME_START and all(c in _NAME_CHARS for c in name)
+    # strip() takes away every character of the set from both ends: nothing is left of a name
+    # made of them alone (one C call, where a loop over the characters costs one step each)
+    return len(name) >= 2 and name[0] in _NAME_START and not name.strip(_NAME_CHARS)
 
 
 class PackageNotFound(LookupError):

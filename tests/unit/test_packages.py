@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from xacrokit.packages import (InvalidPackageName, PackageNotFound, PackageResolver,
-                               enclosing_package, package_name, scan_packages)
+                               enclosing_package, package_name, scan_packages, valid_package_name)
 
 
 def make_package(folder: Path, name: str | None = None) -> Path:
@@ -268,7 +271,8 @@ def test_not_found_without_enclosing_package(tmp_path: Path) -> None:
     assert "no package.xml above it" in info.value.searched[-1]
 
 
-@pytest.mark.parametrize("name", ["a", "-pkg", "_pkg", "my pkg", "pkg/sub", "../pkg", "pkg.name"])
+@pytest.mark.parametrize("name", ["a", "-pkg", "_pkg", "my pkg", "pkg/sub", "../pkg", "pkg.name",
+                                  "pkg\n", "p\u00e9kg", "pkg\u0660"])
 def test_invalid_names_are_reported(name: str) -> None:
     """A name that cannot be a ROS package name is reported as invalid (when not found)."""
     with pytest.raises(InvalidPackageName, match="is not a valid package name"):
@@ -288,6 +292,14 @@ def test_invalid_names_refused_before_ament_lookup(tmp_path: Path, name: str) ->
     prefix = make_ament_prefix(tmp_path / "install", "a", "good")
     with pytest.raises(InvalidPackageName):
         resolver({"AMENT_PREFIX_PATH": str(prefix)}).find(name)
+
+
+@settings(max_examples=500, deadline=None)
+@given(st.text(alphabet="ab9Z_-. /\u00e9\n", max_size=6))
+def test_a_valid_name_is_ascii_letters_digits_underscores_and_dashes(name: str) -> None:
+    """ament's rule: two or more of them, the first a letter or a digit."""
+    expected = re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_-]+", name) is not None
+    assert valid_package_name(name) is expected
 
 
 # -- helpers ---------------------------------------------------------------------------------
