@@ -259,23 +259,38 @@ class Expander:
         try:
             if type(plain) is tuple:   # a parsed name="..." value="..." tag defined before
                 symbols.define_typed(plain[0], plain[1], plain[2])
+            elif type(plain) is PropertyNote:   # a parsed tag with a scope or lazy_eval, seen before
+                self._store_property(node, symbols, plain.name, plain.value, plain.lazy, plain.scope, "value")
             else:
                 name, value, default, remove, scope, lazy = self.attributes(
                     node, ["name"], ["value", "default", "remove", "scope", "lazy_eval"])
                 self._property(node, symbols, name, value, default, remove, scope, lazy)
                 if node.read is True and "$" not in name:
-                    # nothing but a valid name and a value (or, for a block property, nothing
-                    # but the name), and a parsed tag's attributes never change: next time it
-                    # is what _property did for it, without the checks, its value typed already
-                    # (a pure function of the text; a block's value is the tag itself)
-                    if len(node.attrs) == 2 and value is not None:
-                        where = (node, "value")
-                        node.read = (name, typed(value, where), where)
-                    elif len(node.attrs) == 1:
-                        node.read = ("**" + name, node, (node, "default"))
+                    # a parsed tag's attributes never change: next time it is what _property did
+                    # for it, without reading and checking them again
+                    self._note_property(node, name, value, default, remove, scope, lazy)
         except XacroError as err:
             raise self._place(err, node.pos)
         self.wrote_nothing(container.children, has_next)
+
+    @staticmethod
+    def _note_property(node: Element, name: str, value: str | None, default: str | None,
+                       remove: str | None, scope: str | None, lazy: str | None) -> None:
+        """Element.read for a property tag handled once, whose name has no `${}`: nothing but
+        the name and a value, its value as define() stores it (typed: a pure function of the
+        text); a block property with nothing but its name, the tag itself as its value; a
+        value with a scope and a lazy_eval without `${}` (their meaning is then fixed), a
+        PropertyNote. A default or a remove is read each time (it depends on what is defined)."""
+        count = len(node.attrs)
+        if count == 2 and value is not None:
+            where = (node, "value")
+            node.read = (name, typed(value, where), where)
+        elif count == 1:
+            node.read = ("**" + name, node, (node, "default"))
+        elif (value is not None and default is None and remove is None
+                and count == 2 + (scope is not None) + (lazy is not None)
+                and (lazy is None or "$" not in lazy)):
+            node.read = PropertyNote(name, value, boolean(lazy, lazy) if lazy else True, scope)
 
     def wrote_nothing(self, out: list, has_next: bool) -> None:
         """remove_previous_comments, then finish, for a xacro tag that writes nothing (a
@@ -324,6 +339,13 @@ class Expander:
             name = "**" + name
             stored = node   # a block property: its children, expanded where it is inserted
         lazy_eval = self.condition(node, "lazy_eval", lazy, table, lazy) if lazy else True
+        self._store_property(node, table, name, stored, lazy_eval, scope,
+                             "value" if value is not None else "default")
+
+    def _store_property(self, node: Element, table: Scope, name: str, stored: Any, lazy_eval: bool,
+                        scope: str | None, given: str) -> None:
+        """The end of a property tag, once its attributes are read: in which scope it is
+        defined, and with what (`given`: the attribute the value came from)."""
         target = table
         if scope == "global":
             target = table.top()
@@ -331,7 +353,7 @@ class Expander:
         elif scope == "parent":
             parent = table.parent
             if type(parent) is not Scope:
-                ctx.warn(f"{name}: no parent scope at global scope", node.pos)
+                self.ctx.warn(f"{name}: no parent scope at global scope", node.pos)
                 return
             target = parent
             lazy_eval = False
@@ -340,7 +362,7 @@ class Expander:
                 while target.namespace and type(target.parent) is Scope:
                     target = target.parent
         if not lazy_eval and isinstance(stored, str):
-            stored = self.evaluate(node, "value" if value is not None else "default", stored, table)
+            stored = self.evaluate(node, given, stored, table)
         target.define(name, stored, lazy=lazy_eval,
                       where=(node, "value" if node.attrs.get("value") is not None else "default"))
 
@@ -828,6 +850,19 @@ def _plan_of(node: Element) -> Any:
         return False
     from .plans import written_plan
     return written_plan(node, elements)
+
+
+class PropertyNote:
+    """What a parsed property tag with a value and a scope or lazy_eval (no `${}` in its name
+    or lazy_eval) comes to (Expander._note_property): its name, value text, lazy_eval and scope."""
+
+    __slots__ = ("name", "value", "lazy", "scope")
+
+    def __init__(self, name: str, value: str, lazy: bool, scope: str | None) -> None:
+        self.name = name
+        self.value = value
+        self.lazy = lazy
+        self.scope = scope
 
 
 class CallLayout:

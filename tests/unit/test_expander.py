@@ -182,7 +182,11 @@ def test_only_a_parsed_tag_with_just_a_plain_name_and_a_value_is_noted_as_plain(
     expand_string(text, "plain-notes.xacro")
     tags = loader.parse_shared(SourceFile("plain-notes.xacro", text)).root.children
     notes = [t.read for t in tags]
-    assert notes[1:4] == [True, True, True]
+    assert notes[1:3] == [True, True]
+    # a value with a scope: what its attributes mean, read once (Expander._note_property)
+    scoped = notes[3]
+    assert (type(scoped).__name__, scoped.name, scoped.value, scoped.lazy, scoped.scope) == (
+        "PropertyNote", "d", "1", True, "global")
     # the name, the value as define() stores it (typed once: a text kept unevaluated), where
     name, stored, where = notes[0]
     assert (name, type(stored).__name__, stored.text, where) == ("a", "Unevaluated", "${1}", (tags[0], "value"))
@@ -200,6 +204,45 @@ def test_only_a_block_property_with_just_a_plain_name_is_noted() -> None:
     expand_string(text, "block-notes.xacro")
     tags = loader.parse_shared(SourceFile("block-notes.xacro", text)).root.children
     assert [t.read for t in tags] == [True, True, True]
+
+
+def test_only_a_scoped_or_eager_property_without_substitutions_gets_a_note() -> None:
+    """A lazy_eval with `${}`, a default or a remove beside a scope keep the whole handler."""
+    from xacrokit import loader
+    from xacrokit.source import SourceFile
+    text = robot('<xacro:property name="t" value="1"/>'
+                 '<xacro:property name="a" value="1" lazy_eval="${t == 0}"/>'
+                 '<xacro:property name="b" default="1" scope="parent"/>'
+                 '<xacro:property name="c" value="1" scope="global" remove=""/>'
+                 '<xacro:property name="d" value="${t}" lazy_eval="false"/>')
+    expand_string(text, "scoped-notes.xacro")
+    tags = loader.parse_shared(SourceFile("scoped-notes.xacro", text)).root.children
+    assert [t.read for t in tags[1:4]] == [True, True, True]
+    assert (tags[4].read.name, tags[4].read.value, tags[4].read.lazy, tags[4].read.scope) == (
+        "d", "${t}", False, None)
+
+
+def test_a_noted_scoped_property_defines_the_same_at_every_use() -> None:
+    """Each use of a noted tag evaluates its value where and when the handler did: eager
+    values at each call, the caller's scope for scope="parent" (past include namespaces),
+    the document's for scope="global", and the warning at global scope each time."""
+    body = ('<xacro:macro name="m" params="x">'
+            '<xacro:property name="up" value="${x * 2}" scope="parent"/>'
+            '<xacro:property name="g" value="${x + 100}" scope="global"/>'
+            '<xacro:property name="now" value="${x}" lazy_eval="false"/>'
+            '<l now="${now}"/></xacro:macro>'
+            '<xacro:property name="x" value="7"/>'
+            '<xacro:m x="1"/><a up="${up}" g="${g}"/><xacro:m x="2"/><b up="${up}" g="${g}"/>'
+            '<xacro:property name="top" value="1" scope="parent"/>')
+    first = out(body)
+    assert first == inner('<l now="1"/>', '<a g="101" up="2"/>', '<l now="2"/>', '<b g="102" up="4"/>')
+    for _ in range(2):   # later runs share the parsed tree and its notes
+        assert out(body) == first
+        assert warnings_of(body) == ["top: no parent scope at global scope"]
+    failing = ('<xacro:macro name="m" params="x">\n<xacro:property name="v" value="${x/0}" '
+               'lazy_eval="false"/></xacro:macro><xacro:m x="1"/>')
+    messages = {str(fails(failing)) for _ in range(2)}
+    assert len(messages) == 1 and "division by zero" in messages.pop()
 
 
 def test_a_noted_block_property_inserts_the_same_at_every_use() -> None:
