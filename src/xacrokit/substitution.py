@@ -41,6 +41,13 @@ def substitute(text: str, host: Host) -> str:
         return host.cwd()
     if text.startswith("$(eval ") and text.endswith(")"):
         return evaluate(text[7:-1], host)
+    found = _commands(text)
+    if len(found) == 1 and found[0][1] == text:   # the usual token: one command, nothing around it
+        command_text, _, words = found[0]
+        command = _COMMANDS.get(words[0]) if words else None
+        if command is not None:   # what the first pass makes of it, without replacing it in the text
+            value = command(host, command_text, words[1:])
+            return _resolve(value, host, _SECOND_PASS) if "$(" in value else value
     resolved = _resolve(text, host, _FIRST_PASS)
     # A second pass for `find`, so arg values that contain $(find pkg) resolve too (text
     # without a `$(` has nothing for it to do, or to refuse).

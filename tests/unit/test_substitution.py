@@ -366,3 +366,37 @@ def test_eval_keeps_host_errors_and_hints(host: FakeHost) -> None:
     assert not info.value.message.startswith("XacroError")
     assert direct.value.message in info.value.message
     assert info.value.hint == direct.value.hint
+
+
+def two_passes(text: str, host: FakeHost) -> str:
+    """What substitute does with any text: every command, then `find`s left in the result."""
+    from xacrokit.substitution import _FIRST_PASS, _SECOND_PASS, _resolve
+    resolved = _resolve(text, host, _FIRST_PASS)
+    return _resolve(resolved, host, _SECOND_PASS) if "$(" in resolved else resolved
+
+
+def outcome(run: Any) -> tuple[str, str]:
+    try:
+        return "value", run()
+    except XacroError as err:
+        return "error", str(err)
+
+
+LONE_TOKENS = ["$(arg x)", "$(arg  x)", "$(arg where)", "$(arg missing)", "$(arg)", "$(arg x y)",
+               "$(env HOME_X)", "$(env UNSET_X)", "$(env)", "$(optenv UNSET_X)",
+               "$(optenv UNSET_X a  b)", "$(optenv HOME_X d)", "$(optenv)", "$(find pkg)",
+               "$(find missing_pkg)", "$(find)", "$(find a b)", "$(dirname)", "$(dirname x)",
+               "$(nope x)", "$()", "$( )", "$(arg x)$(arg x)", "$(arg x) ", "$(arg x"]
+
+
+@pytest.mark.parametrize("text", LONE_TOKENS)
+def test_a_lone_command_gives_what_the_two_passes_give(text: str) -> None:
+    """A text that is one command and nothing else is resolved at once (the usual token of a
+    planned text); its value, its second pass (an arg whose value holds `$(find)`) and its
+    errors are the general path's, as are the calls made to the host."""
+    def make() -> FakeHost:
+        return FakeHost(args={"x": "1", "where": "$(find pkg)/urdf"}, env={"HOME_X": "/h"},
+                        packages={"pkg": "/opt/pkg"})
+    quick, general = make(), make()
+    assert outcome(lambda: substitute(text, quick)) == outcome(lambda: two_passes(text, general))
+    assert (quick.found, quick.env_reads) == (general.found, general.env_reads)
