@@ -410,7 +410,13 @@ class Expander:
             has_next: bool) -> None:
         ctx = self.ctx
         ctx.here = node.pos
-        name, default = self.attributes(node, ["name", "default"], [])
+        noted = node.read
+        if type(noted) is tuple:   # a parsed tag read before: its attributes never change
+            name, default = noted
+        else:
+            name, default = self.attributes(node, ["name", "default"], [])
+            if node.read is True:
+                node.read = (name, default)
         ctx.declare_arg(name, default, node)
         if name not in ctx.args:
             ctx.args[name] = str(self.evaluate(node, "default", default, symbols))

@@ -1111,3 +1111,18 @@ def test_attribute_values_are_written_by_the_policy_rule_under_a_tiny_string_lim
 ])
 def test_attribute_values_are_written_as_python_writes_them(value: str, written: str) -> None:
     assert out(f'<a v="{value}"/>') == inner(f'<a v="{written}"/>')
+
+
+def test_a_parsed_arg_tag_keeps_its_attributes_but_not_its_value(monkeypatch: pytest.MonkeyPatch) -> None:
+    """An arg tag read once keeps its name and default text (Element.read), and each run still
+    takes the value given, or evaluates the default then (here an environment variable that
+    changes between runs); one with an unknown attribute warns at every run."""
+    body = ('<xacro:arg name="side" default="$(optenv XACROKIT_TEST_SIDE left)"/>'
+            '<xacro:arg name="odd" default="1" bogus="x"/><l side="$(arg side)" odd="$(arg odd)"/>')
+    monkeypatch.delenv("XACROKIT_TEST_SIDE", raising=False)
+    assert out(body) == inner('<l odd="1" side="left"/>')
+    monkeypatch.setenv("XACROKIT_TEST_SIDE", "right")
+    assert out(body) == inner('<l odd="1" side="right"/>')
+    assert out(body, mappings={"side": "rear", "odd": "2"}) == inner('<l odd="2" side="rear"/>')
+    for _ in range(2):
+        assert warnings_of(body) == ["xacro:arg: unknown attribute(s): bogus"]
