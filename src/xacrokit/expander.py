@@ -456,7 +456,7 @@ class Expander:
         ctx = self.ctx
         marker = self.remove_previous_comments(container.children, has_next)
         ctx.here = node.pos
-        (condition,) = self.attributes(node, ["value"], [])
+        (condition,) = self.read_once(node, ["value"], [])
         keep = self.condition(node, "value", condition, symbols, condition)
         if node.tag == "xacro:unless":
             keep = not keep
@@ -468,7 +468,7 @@ class Expander:
                      has_next: bool) -> None:
         ctx = self.ctx
         ctx.here = node.pos
-        (name,) = self.attributes(node, ["name"], [])
+        (name,) = self.read_once(node, ["name"], [])
         if ("**" + name) in symbols:
             block, content_only = symbols["**" + name], True
         elif ("*" + name) in symbols:
@@ -488,7 +488,7 @@ class Expander:
                 has_next: bool) -> None:
         ctx = self.ctx
         ctx.here = node.pos
-        spec, namespace, optional = self.attributes(node, ["filename"], ["ns", "optional"])
+        spec, namespace, optional = self.read_once(node, ["filename"], ["ns", "optional"])
         ns_macros, ns_symbols = macros, symbols
         if namespace:
             ns_name = str(self.evaluate(node, "ns", namespace, symbols))
@@ -814,6 +814,18 @@ class Expander:
                 self.ctx.warn(f"{node.tag}: unknown attribute(s): {', '.join(extra)}", node.pos)
             elif node.build is not False:
                 node.read = True
+        return values
+
+    def read_once(self, node: Element, required: list[str], optional: list[str]) -> list[Any]:
+        """attributes() of a tag whose handler keeps nothing else in Element.read (an if, an
+        unless, an insert_block, an include): once found without unknown attributes, a parsed
+        tag keeps the list there, as its attributes never change."""
+        noted = node.read
+        if type(noted) is list:
+            return noted
+        values = self.attributes(node, required, optional)
+        if node.read is True:
+            node.read = values
         return values
 
     def import_namespaces(self, container: Element, attrs: dict[str, str], node: Element) -> None:

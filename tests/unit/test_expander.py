@@ -1126,3 +1126,23 @@ def test_a_parsed_arg_tag_keeps_its_attributes_but_not_its_value(monkeypatch: py
     assert out(body, mappings={"side": "rear", "odd": "2"}) == inner('<l odd="2" side="rear"/>')
     for _ in range(2):
         assert warnings_of(body) == ["xacro:arg: unknown attribute(s): bogus"]
+
+
+def test_if_unless_and_insert_block_keep_their_attributes_once_read() -> None:
+    """Element.read of a clean if/unless/insert_block tag is its attribute values (read_once);
+    one with an unknown attribute still warns at every use, and the values are evaluated
+    anew each time."""
+    from xacrokit import loader
+    from xacrokit.source import SourceFile
+    body = ('<xacro:macro name="m" params="on *b"><xacro:if value="${on}"><xacro:insert_block name="b"/>'
+            '</xacro:if><xacro:unless value="${on}" odd="1"><off/></xacro:unless></xacro:macro>'
+            '<xacro:m on="1"><x/></xacro:m><xacro:m on="0"><y/></xacro:m><xacro:m on="1"><z/></xacro:m>')
+    for _ in range(2):   # the second run shares the parsed tree and its notes
+        assert out(body) == inner("<x/>", "<off/>", "<z/>")
+        assert warnings_of(body) == ["xacro:unless: unknown attribute(s): odd"] * 3
+    text = robot(body)
+    process_string(text, "read-once.xacro")
+    macro = loader.parse_shared(SourceFile("read-once.xacro", text)).root.children[0]
+    if_tag, unless_tag = macro.children
+    assert if_tag.read == ["${on}"] and if_tag.children[0].read == ["b"]
+    assert unless_tag.read is None
