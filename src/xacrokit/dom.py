@@ -47,8 +47,8 @@ class Element:
         # the expander's note on a parsed xacro tag: True once its handler found no unknown
         # attribute on it (Expander.attributes); for a plain property tag (or a block property
         # with nothing but its name), (name, stored value, where), and for one with a scope or
-        # lazy_eval, its PropertyNote (Expander._note_property); for an arg, (name, default);
-        # for an if, unless, insert_block or include, its attribute values (Expander.read_once);
+        # lazy_eval, its PropertyNote (Expander._note_property); for an arg, an if, unless,
+        # insert_block or include, its attribute values (Expander.read_once);
         # for a macro definition, (name, parameters, defaults,
         # whether its body may define macros) (Expander.macro); for a macro call, its
         # CallLayout (Expander.call_layout);

@@ -410,13 +410,7 @@ class Expander:
             has_next: bool) -> None:
         ctx = self.ctx
         ctx.here = node.pos
-        noted = node.read
-        if type(noted) is tuple:   # a parsed tag read before: its attributes never change
-            name, default = noted
-        else:
-            name, default = self.attributes(node, ["name", "default"], [])
-            if node.read is True:
-                node.read = (name, default)
+        name, default = self.read_once(node, ["name", "default"], [])
         ctx.declare_arg(name, default, node)
         if name not in ctx.args:
             ctx.args[name] = str(self.evaluate(node, "default", default, symbols))
@@ -817,9 +811,9 @@ class Expander:
         return values
 
     def read_once(self, node: Element, required: list[str], optional: list[str]) -> list[Any]:
-        """attributes() of a tag whose handler keeps nothing else in Element.read (an if, an
-        unless, an insert_block, an include): once found without unknown attributes, a parsed
-        tag keeps the list there, as its attributes never change."""
+        """attributes() of a tag whose handler keeps nothing else in Element.read (an arg, an
+        if, an unless, an insert_block, an include): once found without unknown attributes, a
+        parsed tag keeps the list there, as its attributes never change."""
         noted = node.read
         if type(noted) is list:
             return noted
