@@ -237,16 +237,16 @@ class Scope(dict):
         host = self.host
         limit = host.options.max_property_depth
         leading_name = host.leading_name
-        levels: list[tuple[Scope, str, Unevaluated, Any, Any]] = []   # (scope, key, lazy, token, plan)
+        levels: list[tuple[Scope, str, Unevaluated]] = []   # each one's leading is on its lazy
         scope = self
         while True:   # `key` passed _resolve's checks in `scope`
             host.property_depth += 1
             scope.resolving[key] = None
+            levels.append((scope, key, lazy))
             leading = lazy.leading
             if leading is _MISSING:   # a pure function of the text, which never changes
                 leading = lazy.leading = leading_name(lazy.text)
-            name, token, plan = leading
-            levels.append((scope, key, lazy, token, plan))
+            name = leading[0]
             if name is None:
                 break
             holder, value = scope._holder(name)
@@ -254,12 +254,11 @@ class Scope(dict):
                 break   # the lookup finds a value, or fails as _resolve would
             scope, key, lazy = holder, name, value
         value = None
-        eval_text, eval_planned = host.eval_text, host.eval_planned
+        eval_planned = host.eval_planned
         for index in range(len(levels) - 1, -1, -1):
-            scope, key, lazy, _, plan = levels[index]
+            scope, key, lazy = levels[index]
             try:
-                value = literal(eval_text(lazy.text, scope) if plan is None
-                                else eval_planned(lazy.text, plan, scope))
+                value = literal(eval_planned(lazy.text, lazy.leading[2], scope))
             except BaseException as err:
                 self._unwind_chain(err, levels, index)
                 raise
@@ -274,10 +273,10 @@ class Scope(dict):
         that use it, as it would through their evaluations by recursion."""
         host = levels[0][0].host
         for index in range(failed, -1, -1):
-            scope, key, lazy, token, _ = levels[index]
+            scope, key, lazy = levels[index]
             if isinstance(err, XacroError):
-                if index < failed:
-                    host.passed_through(err, token)
+                if index < failed:   # it came out of the lookup of this level's leading name
+                    host.passed_through(err, lazy.leading[1])
                 _note_property(err, key, lazy)
             del scope.resolving[key]
             host.property_depth -= 1
@@ -402,7 +401,8 @@ def _note_property(err: XacroError, key: str, lazy: Unevaluated) -> None:
 
 def typed(text: str, where: Any) -> Any:
     """What define(..., lazy=True) stores for a text: its literal, or the text kept Unevaluated.
-    A pure function of the text (an Unevaluated is never changed), so a parsed tag keeps it."""
+    A pure function of the text (an Unevaluated's text and place never change; it only caches
+    what is derived from them), so a parsed tag keeps it."""
     value = literal(text)
     return Unevaluated(value, where) if isinstance(value, str) else value
 
