@@ -430,6 +430,7 @@ def attribute_plan(value: str) -> tuple[str | None, Any, Any]:
         return plan[0].name, plan[0], plan[1]
     return None, None, value   # any other text: eval_text
 
+
 def evaluated_attribute(x: Any, symbols: Any, ctx: Any, name: str | None, compiled: Any, token: Any,
                         node: Element, attribute: str, pos: Any) -> str:
     """An attribute's value as text: a lone ${name} (`name`; the scope's lookup, as
