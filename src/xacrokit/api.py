@@ -12,7 +12,7 @@ from .deepstack import pause_gc, resume_gc, run_deep, run_here_begin, run_here_e
 from .dom import Document
 from .errors import Diagnostic, InternalError, XacroError, fail
 from .expander import Expander
-from .loader import parse_shared, read_source
+from .loader import parse_shared, read_known
 from .packages import PackageResolver
 from .serializer import SerializeError, banner, serialize
 from .source import SourceFile
@@ -69,7 +69,7 @@ def expand_file(path: Any, mappings: Mapping[str, Any] | None = None, *,
     options = _options(options, root_dir, settings)
     opened = os.path.join(options.root_dir or os.curdir, name)
     try:
-        source = read_source(opened, name, options.record)
+        source = read_known(opened, name, options.record)
     except OSError as exc:
         fail(f"{exc.strerror or 'cannot read file'}: {name}",
              hint="check the path; relative paths are taken from the current directory"

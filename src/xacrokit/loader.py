@@ -123,6 +123,23 @@ PARSED_BUDGET = 2 * 1024 * 1024
 _parsed = WeighedMemo(PARSED_BUDGET)
 
 
+def read_known(path: str, display: str | None = None, record: Any = None) -> SourceFile:
+    """read_source of a file to be parsed by parse_shared (the top file of a run): when its
+    bytes are those of the tree kept for its name, that tree's own SourceFile, which
+    parse_shared then matches at once (a big top file is neither decoded nor compared as
+    text again)."""
+    raw = read_recorded(path, record)
+    name = display or path
+    known = _parsed.get(name)
+    if known is not None and known[0] == raw:
+        return known[2].source
+    source = decoded(raw, name)
+    if known is not None and known[1] == source.text:   # kept from a text: now from these bytes
+        _parsed.put(name, (raw, known[1], known[2]), len(source.text))
+        return known[2].source
+    return source
+
+
 def parse_shared(source: SourceFile, stack: Frame | None = None, raw: bytes | None = None) -> Document:
     """parse_source, reusing the tree of an earlier parse of the same name and text (`raw`:
     the bytes the text was read from, kept for parse_file's comparison).

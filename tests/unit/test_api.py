@@ -492,3 +492,14 @@ def test_using_the_package_imports_nothing_heavy(tmp_path: Path) -> None:
                             text=True, timeout=60)
     assert result.returncode == 0, result.stderr
     assert result.stdout == "[]\n"
+
+
+def test_a_top_file_rewritten_between_runs_gives_its_new_output(tmp_path: Path) -> None:
+    """The top file's tree is kept between runs while its bytes stay the same; any change of
+    them, even one that keeps the size, is seen by the next run."""
+    path = tmp_path / "robot.xacro"
+    outputs = []
+    for value in ("1", "2", "2", "3", "1"):
+        path.write_text(robot(f'<xacro:property name="v" value="{value}"/><link name="l${{v}}"/>'))
+        outputs.append(process_file(str(path)))
+    assert [out.split('<link name="l')[1][0] for out in outputs] == ["1", "2", "2", "3", "1"]

@@ -8,7 +8,8 @@ import pytest
 
 from xacrokit.dom import CDATA, COMMENT, DOCTYPE, ELEMENT, PI, TEXT, Document, Element
 from xacrokit.errors import XacroError
-from xacrokit.loader import XACRO_NS_HINT, parse_file, parse_shared, parse_source, read_source
+from xacrokit.loader import (XACRO_NS_HINT, parse_file, parse_shared, parse_source, read_known,
+                             read_source)
 from xacrokit.source import SourceFile
 
 XACRO_NS = "http://www.ros.org/wiki/xacro"
@@ -403,6 +404,37 @@ def test_a_file_read_again_with_the_same_bytes_is_not_decoded_again(tmp_path: Pa
     # shown under another name: its own tree (positions name the file as shown)
     other = parse_file(str(path), "shown.xacro")
     assert other is not first and other.root.pos.path == "shown.xacro"
+
+
+def test_a_top_file_read_again_with_the_same_bytes_gives_its_trees_source(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """read_known (the top file of a run): once the kept tree is known to come from these
+    bytes, its own SourceFile comes back undecoded, and parse_shared finds the tree with it."""
+    from xacrokit import loader
+    path = tmp_path / "robot.xacro"
+    path.write_bytes(unique_text("r").encode())
+    decoded: list[str] = []
+    real = loader.decoded
+    monkeypatch.setattr(loader, "decoded", lambda raw, name: decoded.append(name) or real(raw, name))
+    source = read_known(str(path), "robot.xacro")
+    tree = parse_shared(source)   # kept from a text (no bytes yet)
+    again = read_known(str(path), "robot.xacro")   # decoded once more: the text is the tree's
+    assert again is tree.source and len(decoded) == 2
+    for _ in range(2):   # from now on not decoded
+        assert read_known(str(path), "robot.xacro") is tree.source and parse_shared(tree.source) is tree
+    assert len(decoded) == 2
+    path.write_bytes(unique_text("r").encode())   # changed: decoded, and a new tree
+    changed = read_known(str(path), "robot.xacro")
+    assert changed is not tree.source and changed.text == path.read_text() and len(decoded) == 3
+    assert parse_shared(changed) is not tree
+
+
+def test_a_top_file_shares_the_tree_an_include_of_the_same_name_made(tmp_path: Path) -> None:
+    path = tmp_path / "robot.xacro"
+    path.write_text(unique_text("r"))
+    included = parse_file(str(path), "robot.xacro")
+    assert read_known(str(path), "robot.xacro") is included.source
+    assert read_known(str(path), "other.xacro") is not included.source
 
 
 def test_parse_source_always_makes_a_new_tree() -> None:
