@@ -7,6 +7,7 @@ minidom lists in place, so no sibling list is ever re-scanned (the reference's q
 from __future__ import annotations
 
 import os
+import sys
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable
@@ -282,6 +283,7 @@ class Expander:
         value with a scope and a lazy_eval without `${}` (their meaning is then fixed), a
         PropertyNote. A default or a remove is read each time (it depends on what is defined)."""
         count = len(node.attrs)
+        name = sys.intern(name)
         if count == 2 and value is not None:
             where = (node, "value")
             node.read = (name, typed(value, where), where)

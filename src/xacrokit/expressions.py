@@ -9,6 +9,7 @@ imported only when an expression needs it. Both give the same code for what they
 
 from __future__ import annotations
 
+import sys
 import types
 
 from .quick import code_of, parse_quick, runner
@@ -25,7 +26,7 @@ def compile_expression(source: str) -> Compiled:
     """Parse, check and compile one expression (pure, hence memoised)."""
     text = source.strip()
     if _lone_name(text):   # the most common expression: nothing to check or rewrite
-        return Compiled(text, None, False, name=text)
+        return Compiled(text, None, False, name=sys.intern(text))   # interned, as in code
     parsed = parse_quick(text)
     if parsed is not None:
         tree, guarded = parsed

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import sys
+
 TYPE_CHECKING = False
 if TYPE_CHECKING:
     from typing import Any
@@ -82,8 +84,11 @@ def parse_params(text: str) -> tuple[list[str], dict[str, tuple[str | None, str 
 
     A pure function of the text, so it is memoised: the result is shared, never change it.
     """
-    plain = _plain_params(text)
-    return plain if plain is not None else _parse_params(text)
+    names, defaults = _plain_params(text) or _parse_params(text)
+    # interned, as the names in compiled code are: a scope's lookup then finds them by identity
+    return ([sys.intern(name) for name in names],
+            {sys.intern(name): (sys.intern(forward) if forward is not None else None, default)
+             for name, (forward, default) in defaults.items()})
 
 
 _NOT_PLAIN = "\n'\"$^"   # characters that need the full rule (see below)

@@ -138,6 +138,13 @@ def test_a_lone_name_is_a_lookup_without_code() -> None:
     assert compile_expression("True").name is None   # a constant, not a name
 
 
+def test_a_lone_names_name_is_interned() -> None:
+    """Scopes hold interned keys (as compiled code does): the lookup then matches by identity."""
+    import sys
+    name = "".join(["wheel", "_base"])   # built at run time: a fresh string
+    assert compile_expression(f" {name} ").name is sys.intern(name)
+
+
 def test_plain_expression_is_not_guarded() -> None:
     """Code with nothing to route is compiled as it is: no lambda, no helpers (the general
     compiler's form; the quick one's is in test_quick)."""

@@ -257,3 +257,14 @@ def test_plain_params_are_read_as_the_full_rule_reads_them(text: str) -> None:
 def test_plain_params_take_the_quick_way(text: str) -> None:
     from xacrokit.macros import _plain_params
     assert _plain_params(text) is not None
+
+
+def test_param_names_are_interned_as_the_names_in_compiled_code() -> None:
+    """A macro's scope is then searched by identity first: the names are the interned strings."""
+    import sys
+    text = "".join(["wid", "th len:=", "2 *bl", "ock fw:=^|3"])   # built at run time: not interned
+    names, defaults = parse_params(text)
+    assert names == ["width", "len", "*block", "fw"]
+    assert all(name is sys.intern(name) for name in names)
+    assert all(name is sys.intern(name) for name in defaults)
+    assert defaults["fw"][0] is sys.intern("fw")   # the forwarded name too
