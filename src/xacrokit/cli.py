@@ -192,7 +192,6 @@ _QUICK_FLAGS = {"--deps": ("just_deps", True), "--inorder": ("in_order", True),
 
 def quick_options(rest: Sequence[str], allow_lint: bool = False) -> Any:
     """What `expand_parser(...).parse_args(rest)` gives, for plain command lines; else None."""
-    import types
     values: dict[str, Any] = {"input": None, "output": None, "just_deps": False, "in_order": False,
                               "root_dir": None, "verbosity": None, "verbose": 0, "package": [],
                               "untrusted": False, "allow_dir": [], "cache": None,
@@ -237,7 +236,15 @@ def quick_options(rest: Sequence[str], allow_lint: bool = False) -> Any:
             return None
     if values["input"] is None:
         return None
-    return types.SimpleNamespace(**values)
+    return QuickOptions(values)
+
+
+class QuickOptions:
+    """The options of a plain command line as attributes, as argparse's Namespace has them
+    (neither argparse nor `types` is imported for them: start-up cost)."""
+
+    def __init__(self, values: dict[str, Any]) -> None:
+        self.__dict__.update(values)
 
 
 def finish_output(text: str, output: str | None, stdout: TextIO, stderr: TextIO) -> int:

@@ -16,7 +16,6 @@ from .context import Context
 from .dom import COMMENT, ELEMENT, MARKER, TEXT, Comment, Document, Element, StaticTree, Text
 from .errors import XacroError, did_you_mean, fail
 from .expressions import KEYWORDS
-from .locate import attribute_name_position, attribute_position, text_position
 from .macros import Macro, may_define_macros, parse_params
 from .source import Frame, Pos
 from .symbols import Scope, boolean, typed
@@ -717,6 +716,7 @@ class Expander:
                 err.span = (at + err.span[0], err.span[1])
             elif at >= 0:
                 err.span = (at, len(default))
+            from .locate import attribute_position   # positions are found only for messages
             err.pos = attribute_position(macro.body, "params", err.span)
             err.notes.append(f"while evaluating the default of a parameter of macro '{macro.name}' "
                              f"(defaults are evaluated in the caller's scope)")
@@ -758,6 +758,7 @@ class Expander:
     @staticmethod
     def at(node: Element, attribute: str) -> Pos | None:
         """The position of an attribute's value (the element's when it is not written there)."""
+        from .locate import attribute_position   # positions are found only for messages
         return attribute_position(node, attribute) if attribute in node.attrs else node.pos
 
     @staticmethod
@@ -766,6 +767,7 @@ class Expander:
         pos = node.pos
         if pos is None or pos.file is None:
             return pos
+        from .locate import attribute_name_position
         found = attribute_name_position(pos.file, pos, attribute)
         return found or pos
 
@@ -837,10 +839,12 @@ class Expander:
 
     def _locate(self, err: XacroError, node: Element, attribute: str | None) -> XacroError:
         """Give an error from evaluating `attribute` of `node` its position (if it has none)."""
+        from .locate import attribute_position
         where = attribute_position(node, attribute, err.span)
         return self._place(err, where)
 
     def _locate_text(self, err: XacroError, node: Any) -> XacroError:
+        from .locate import text_position
         where = text_position(node, err.span, err.snippet)
         return self._place(err, where)
 

@@ -13,7 +13,6 @@ every item a builtin consumes is counted against a per-run budget.
 from __future__ import annotations
 
 import math
-import types
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, Callable, Iterable
@@ -41,8 +40,41 @@ MAX_TEXT_NESTING = 1000     # str() of containers nested deeper is refused (its 
 INT_TEXT_DIGITS = 4300      # Python's limit for writing an integer as text
 SHORT_TEXT = 24             # the longest str() of a float ('-2.2250738585072014e-308')
 _SHORT_INT = 10 ** 18       # integers below it in size have at most 19 digits and a sign
-_INTERNAL_TYPES = frozenset({types.MappingProxyType, types.CodeType, types.FrameType,
-                             types.TracebackType, types.CellType, types.ModuleType})
+
+
+# The kinds of callables and internals the policy tells apart: the objects the `types` module
+# names, got here as it gets them (importing it costs more at start-up than these lines).
+def _function() -> None:
+    """A plain function, for its type."""
+
+
+class _Owner:
+    def method(self) -> None:
+        """A method, for the type of a bound one."""
+
+
+def _frame_types() -> tuple[type, type]:
+    try:
+        raise ValueError
+    except ValueError as exc:
+        traceback = exc.__traceback__
+        return type(traceback), type(traceback.tb_frame)   # type: ignore[union-attr]
+
+
+FunctionType = type(_function)
+CodeType = type(_function.__code__)
+MethodType = type(_Owner().method)
+BuiltinMethodType = type([].append)   # also the type of builtin functions (len, math.sin)
+MethodDescriptorType = type(str.join)
+ClassMethodDescriptorType = type(dict.__dict__["fromkeys"])
+WrapperDescriptorType = type(object.__init__)
+MappingProxyType = type(type.__dict__)
+ModuleType = type(math)
+CellType = type((lambda value: lambda: value)(0).__closure__[0])   # type: ignore[index]
+TracebackType, FrameType = _frame_types()
+del _function, _Owner, _frame_types
+
+_INTERNAL_TYPES = frozenset({MappingProxyType, CodeType, FrameType, TracebackType, CellType, ModuleType})
 
 
 _COMPARE_OPS: dict[str, Callable[[Any, Any], bool]] = {
@@ -83,7 +115,7 @@ _LEAVE = object()   # Policy.text_estimate: the end of a container's items
 
 def _made_by_sandbox(func: Any) -> bool:
     """A lambda written in an expression: its globals are a scope, never a module's dict."""
-    return type(func) is types.FunctionType and type(func.__globals__) is not dict
+    return type(func) is FunctionType and type(func.__globals__) is not dict
 
 
 class SandboxError(Exception):
@@ -158,7 +190,7 @@ class Policy:
         if dict.get(scope, "__builtins__") is None:
             # never let Python fall back to the real builtins for a scope that lost its own
             dict.__setitem__(scope, "__builtins__", {})
-        result = types.FunctionType(compiled.code, scope)(*helpers)
+        result = FunctionType(compiled.code, scope)(*helpers)
         if type(result) is str and len(result) > self.limits.max_string:
             self._check_result(result)   # a last check of what the expression gives back
         return result
@@ -340,8 +372,8 @@ class Policy:
         if _made_by_sandbox(func):
             return self._call_lambda(func, args, kwargs)
         if (args and isinstance(args[0], self.namespace_types)
-                and type(func) in (types.MethodDescriptorType, types.ClassMethodDescriptorType,
-                                   types.WrapperDescriptorType)):
+                and type(func) in (MethodDescriptorType, ClassMethodDescriptorType,
+                                   WrapperDescriptorType)):
             # dict.pop(scope, '__builtins__') and friends: scopes change only through xacro
             raise SandboxError(f"calling {_callable_name(func)} on a xacro namespace is not allowed")
         if id(func) in _CONSUMERS:
@@ -359,7 +391,7 @@ class Policy:
         owner = getattr(func, "__self__", None)
         if type(owner) in _TEXTS:
             args = self._check_string_method(owner, func.__name__, args)
-        elif (type(func) is types.MethodDescriptorType and func.__objclass__ in _TEXTS
+        elif (type(func) is MethodDescriptorType and func.__objclass__ in _TEXTS
               and args and isinstance(args[0], func.__objclass__)):
             # str.ljust(text, n): the unbound form gets the same checks
             args = (args[0],) + self._check_string_method(args[0], func.__name__, args[1:])
@@ -406,7 +438,7 @@ class Policy:
     def _calls_key(func: Any) -> bool:
         if id(func) in _KEY_CALLERS or getattr(func, "xacro_key_caller", False):
             return True
-        return (type(func) is types.BuiltinMethodType and func.__name__ == "sort"
+        return (type(func) is BuiltinMethodType and func.__name__ == "sort"
                 and type(func.__self__) is list)
 
     def _check_sum(self, args: tuple) -> None:
@@ -430,16 +462,16 @@ class Policy:
         if id(func) in self.allowed_callables or id(func) in SAFE_TYPE_IDS:
             return True
         kind = type(func)
-        if kind is types.FunctionType:
+        if kind is FunctionType:
             # Functions made by sandboxed code (their globals are a scope) or marked as ours.
             return _made_by_sandbox(func) or getattr(func, "xacro_callable", False)
-        if kind is types.BuiltinMethodType:
+        if kind is BuiltinMethodType:
             owner = func.__self__
             return (owner is math or type(owner) in SAFE_VALUE_TYPES or id(owner) in SAFE_TYPE_IDS
                     or isinstance(owner, self.namespace_types))
-        if kind is types.MethodDescriptorType or kind is types.ClassMethodDescriptorType:
+        if kind is MethodDescriptorType or kind is ClassMethodDescriptorType:
             return id(getattr(func, "__objclass__", None)) in SAFE_TYPE_IDS
-        if kind is types.MethodType:
+        if kind is MethodType:
             return getattr(func.__func__, "xacro_callable", False)
         return getattr(func, "xacro_callable", False) is True
 
@@ -599,11 +631,11 @@ def _no_store(name: str, value: Any) -> Any:   # pragma: no cover - never reache
 
 def trusted(func: Callable[..., Any]) -> Callable[..., Any]:
     """Mark one of our own functions as callable from expressions."""
-    if isinstance(func, types.MethodType):
+    if isinstance(func, MethodType):
         method = func
         func = lambda *args, **kwargs: method(*args, **kwargs)  # noqa: E731
         func.__name__ = func.__qualname__ = method.__name__
-    if type(func) is types.FunctionType and "<locals>" in func.__qualname__:
+    if type(func) is FunctionType and "<locals>" in func.__qualname__:
         func.__qualname__ = func.__name__   # str() of it must not show where we define it
     func.xacro_callable = True   # type: ignore[attr-defined]
     return func
@@ -691,7 +723,7 @@ def _plain_calls(_: None) -> frozenset[int]:
     functions as exposed (not the bounded wrappers), abs and float."""
     exposed = _checked_math(None).values()
     return frozenset([id(v) for v in exposed
-                      if type(v) is types.BuiltinFunctionType and getattr(v, "__self__", None) is math]
+                      if type(v) is BuiltinMethodType and getattr(v, "__self__", None) is math]
                      + [id(abs), id(float)])
 
 

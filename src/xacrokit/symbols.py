@@ -7,7 +7,6 @@ if TYPE_CHECKING:
     from typing import Any, Callable, Iterator, NoReturn
 
 from .errors import XacroError, fail
-from .locate import attribute_position
 from .namespace import PENDING
 
 _MISSING = object()
@@ -29,6 +28,7 @@ class Unevaluated:
         if self.where is None:
             return None
         node, attribute = self.where
+        from .locate import attribute_position   # positions are found only for messages
         return attribute_position(node, attribute, span)
 
     def __repr__(self) -> str:

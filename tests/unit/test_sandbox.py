@@ -400,3 +400,29 @@ def test_unpacked_arguments_are_still_checked() -> None:
     """The function called through unpacking passes the same policy as a plain call."""
     assert "type() may only be called with one argument" in refused("python.type(*['a', (), python.dict()])")
     assert "type() may only be called with one argument" in refused("python.type('a', *[(), python.dict()])")
+
+
+@pytest.mark.parametrize("name", ["FunctionType", "CodeType", "MethodType", "BuiltinMethodType",
+                                  "MethodDescriptorType", "ClassMethodDescriptorType",
+                                  "WrapperDescriptorType", "MappingProxyType", "ModuleType",
+                                  "CellType", "TracebackType", "FrameType"])
+def test_the_policys_kinds_are_the_types_modules(name: str) -> None:
+    """The policy tells callables and internals apart by the very types `types` names."""
+    import xacrokit.sandbox as sandbox
+    assert getattr(sandbox, name) is getattr(types, name)
+    assert sandbox.BuiltinMethodType is types.BuiltinFunctionType
+
+
+def test_a_plain_expansion_imports_neither_types_nor_argparse(tmp_path) -> None:
+    """Start-up cost: the command expands a plain file without importing `types` or argparse."""
+    import subprocess
+    import sys
+    robot = tmp_path / "r.xacro"
+    robot.write_text('<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">'
+                     '<xacro:property name="w" value="${2 * pi}"/><link name="l_${w}"/></robot>')
+    code = ("import sys\nfrom xacrokit.cli import xacro_main\n"
+            f"xacro_main([{str(robot)!r}, '-o', {str(tmp_path / 'out.urdf')!r}])\n"
+            "print(sorted(m for m in ('types', 'argparse') if m in sys.modules))\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "[]"
+    assert "l_6.28" in (tmp_path / "out.urdf").read_text()
