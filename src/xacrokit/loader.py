@@ -14,7 +14,7 @@ TYPE_CHECKING = False
 if TYPE_CHECKING:
     from typing import Any
 
-from .dom import (CDATA, TEXT, Blank, CData, Comment, Doctype, Document, Element,
+from .dom import (CDATA, ELEMENT, TEXT, Blank, CData, Comment, Doctype, Document, Element,
                   ProcessingInstruction, Text)
 from .errors import fail
 from .memo import WeighedMemo
@@ -92,12 +92,14 @@ def parse_source(source: SourceFile, stack: Frame | None = None) -> Document:
         _fail_xml(source, exc, stack)
     finally:
         builder.release()
-    if builder.root is None:
+    # the root is the document's one top-level element (expat refuses a second)
+    root = next((node for node in builder.top if node.kind == ELEMENT), None)
+    if root is None:
         fail("XML parsing error: no element found", Pos(source, 1, 1), stack=stack)
     doctype = builder.doctype
-    if doctype is not None and builder.has_subset and _root_in_first_buffer(source, builder.root):
+    if doctype is not None and builder.has_subset and _root_in_first_buffer(source, root):
         doctype.internal_subset = _internal_subset(source.text)
-    return Document(builder.top, builder.root, source)
+    return Document(builder.top, root, source)
 
 
 def parse_file(path: str, display: str | None = None, stack: Frame | None = None,
@@ -184,7 +186,6 @@ class _Builder:
     def __init__(self, source: SourceFile) -> None:
         self.source = source
         self.top: list = []          # document-level nodes
-        self.root: Element | None = None
         self.doctype: Doctype | None = None
         self.has_subset = False
         parser = expat.ParserCreate(namespace_separator=" ")
@@ -202,6 +203,7 @@ class _Builder:
         cdata = [False, False]   # inside a CDATA section, and whether it already has a node
         qualified: dict[str, str] = {}
         spaces: dict[str, Text] = {}   # indentation text -> its shared node
+        new_element, new_pos, new_text = Element.__new__, Pos.__new__, Text.__new__
 
         def start(name: str, attributes: dict[str, str]) -> None:
             attrs = attributes
@@ -217,13 +219,22 @@ class _Builder:
                 attrs = declared
             if " " in name:   # expat's 'uri local prefix' (the same string object each time)
                 name = qualified.get(name) or qualified.setdefault(name, _qualified(name))
-            element = Element(name, attrs, [],
-                              Pos(source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1))
+            # made without calling Element's and Pos's __init__ (a call into Python each):
+            # the same slots, set here, for every element of every file parsed
+            pos = new_pos(Pos)
+            pos.file = source
+            pos.line = parser.CurrentLineNumber
+            pos.col = parser.CurrentColumnNumber + 1
+            pos.end = None
+            element = new_element(Element)
+            element.tag = name
+            element.attrs = attrs
+            element.children = children = []
+            element.pos = pos
+            element.frame = element.static = element.read = None
             element.build = 0   # a source element: the expander may compile its subtree (subtree.py)
             stack[-1].append(element)
-            if len(stack) == 1 and self.root is None:
-                self.root = element
-            stack.append(element.children)
+            stack.append(children)
 
         def end(name: str) -> None:
             stack.pop()
@@ -255,9 +266,16 @@ class _Builder:
                 if node is None:
                     node = spaces[data] = Blank(data)
                 children.append(node)
-            else:
-                children.append(Text(data, Pos(source, parser.CurrentLineNumber,
-                                               parser.CurrentColumnNumber + 1)))
+            else:   # made as start() makes its elements, without the __init__ calls
+                pos = new_pos(Pos)
+                pos.file = source
+                pos.line = parser.CurrentLineNumber
+                pos.col = parser.CurrentColumnNumber + 1
+                pos.end = None
+                text = new_text(Text)
+                text.data = data
+                text.pos = pos
+                children.append(text)
 
         def comment(data: str) -> None:
             stack[-1].append(Comment(data, self._here()))

@@ -47,6 +47,23 @@ def test_element_positions_are_one_based() -> None:
     assert str(link.pos) == "robot.xacro:2:3"
 
 
+def test_a_parsed_element_has_every_slot_an_element_made_by_hand_has() -> None:
+    """The loader fills the slots of its elements and positions itself (no __init__ call):
+    each one is set, to what the constructors give, except `build` (0: a source element)."""
+    from xacrokit.source import Pos
+    document = parse('<robot name="r">\n  <link name="a"/>\n</robot>', "robot.xacro")
+    link = document.root.elements()[0]
+    made = Element("link", {"name": "a"}, [], Pos(document.source, 2, 3))
+    for slot in Element.__slots__:
+        expected = getattr(made, slot)
+        if slot == "build":
+            expected = 0
+        if slot == "pos":
+            assert [getattr(link.pos, s) for s in Pos.__slots__] == [getattr(expected, s) for s in Pos.__slots__]
+        else:
+            assert getattr(link, slot) == expected, slot
+
+
 def test_positions_refer_to_the_source_file() -> None:
     """Positions carry the SourceFile, so excerpts can quote the line."""
     source = SourceFile("r.xacro", "<r>\n  <a/>\n</r>")
