@@ -203,7 +203,7 @@ class _Builder:
         cdata = [False, False]   # inside a CDATA section, and whether it already has a node
         qualified: dict[str, str] = {}
         spaces: dict[str, Text] = {}   # indentation text -> its shared node
-        new_element, new_pos, new_text = Element.__new__, Pos.__new__, Text.__new__
+        new_element, new_pos = Element.__new__, Pos.__new__
 
         def start(name: str, attributes: dict[str, str]) -> None:
             attrs = attributes
@@ -266,16 +266,9 @@ class _Builder:
                 if node is None:
                     node = spaces[data] = Blank(data)
                 children.append(node)
-            else:   # made as start() makes its elements, without the __init__ calls
-                pos = new_pos(Pos)
-                pos.file = source
-                pos.line = parser.CurrentLineNumber
-                pos.col = parser.CurrentColumnNumber + 1
-                pos.end = None
-                text = new_text(Text)
-                text.data = data
-                text.pos = pos
-                children.append(text)
+            else:
+                children.append(Text(data, Pos(source, parser.CurrentLineNumber,
+                                               parser.CurrentColumnNumber + 1)))
 
         def comment(data: str) -> None:
             stack[-1].append(Comment(data, self._here()))

@@ -48,8 +48,8 @@ def test_element_positions_are_one_based() -> None:
 
 
 def test_a_parsed_element_has_every_slot_an_element_made_by_hand_has() -> None:
-    """The loader fills the slots of its elements and positions itself (no __init__ call):
-    each one is set, to what the constructors give, except `build` (0: a source element)."""
+    """The loader fills the slots of its elements and their positions itself (no __init__
+    call): each one is set, to what the constructors give, except `build` (0: a source element)."""
     from xacrokit.source import Pos
     document = parse('<robot name="r">\n  <link name="a"/>\n</robot>', "robot.xacro")
     link = document.root.elements()[0]
