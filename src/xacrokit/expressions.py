@@ -15,6 +15,7 @@ from .quick import code_of, parse_quick, runner
 from .quick import leading_name as leading_name_of_tree
 from .compiled import HELPERS, KEYWORDS, Compiled, ExpressionError
 from .memo import memoised
+from .sandbox import CodeType
 
 __all__ = ["HELPERS", "KEYWORDS", "Compiled", "ExpressionError", "compile_expression", "is_constant",
            "leading_name"]
@@ -50,9 +51,6 @@ def leading_name(source: str) -> str | None:
     return None if parsed is None else leading_name_of_tree(parsed[0])
 
 
-_CODE = type(leading_name.__code__)   # types.CodeType, without importing types (start-up cost)
-
-
 def is_constant(source: str) -> bool:
     """Whether an expression's value depends on its text alone: literals and operators, with no
     name, call, attribute, assignment, comprehension or guarded operation (so every evaluation,
@@ -63,4 +61,4 @@ def is_constant(source: str) -> bool:
         return False
     code = compiled.materialize()
     return (code is not None and not compiled.guarded and not code.co_names
-            and not any(type(c) is _CODE for c in code.co_consts))
+            and not any(type(c) is CodeType for c in code.co_consts))

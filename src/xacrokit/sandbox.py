@@ -44,6 +44,7 @@ _SHORT_INT = 10 ** 18       # integers below it in size have at most 19 digits a
 
 # The kinds of callables and internals the policy tells apart: the objects the `types` module
 # names, got here as it gets them (importing it costs more at start-up than these lines).
+# expressions and subtree use them too.
 def _function() -> None:
     """A plain function, for its type."""
 

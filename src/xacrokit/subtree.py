@@ -30,6 +30,7 @@ from .dom import CDATA, COMMENT, ELEMENT, MARKER, PI, TEXT, Element, StaticTree,
 from .errors import XacroError
 from .interpolate import _reraise, eval_text, evaluate_compiled, plan_of
 from .memo import memoised
+from .sandbox import FunctionType
 from .serializer import escape
 
 XACRO = "xacro:"
@@ -105,9 +106,6 @@ def _generated(node: Element, handlers: dict[str, Callable[..., None]],
     return _factory(source)(writer.constants)
 
 
-_FUNCTION = type(compile_subtree)   # types.FunctionType, without importing types (start-up cost)
-
-
 @memoised(1024)
 def _factory(source: str) -> Callable[[list], Callable[..., Any]]:
     """What makes the build function of a subtree from its constants, for a generated source.
@@ -132,8 +130,8 @@ def _factory(source: str) -> Callable[[list], Callable[..., Any]]:
         # a copy of the code for each subtree: the interpreter's caches in the code (its
         # specialisation for the globals) would otherwise miss at every other subtree
         if write is not None:
-            namespace["write"] = _FUNCTION(write.replace(), namespace)
-        return _FUNCTION(build.replace(), namespace)
+            namespace["write"] = FunctionType(write.replace(), namespace)
+        return FunctionType(build.replace(), namespace)
     return make
 
 
