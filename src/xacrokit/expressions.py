@@ -43,12 +43,14 @@ def _lone_name(text: str) -> bool:
 def leading_name(source: str) -> str | None:
     """The name the compiled expression looks up before anything else, which could fail, call
     a helper or be seen (quick.leading_name); None when a constant comes first, or when the
-    general compiler compiles it. Asked only by chains of lazy properties (symbols.Scope)."""
+    general compiler compiles it. Asked only by chains of lazy properties (symbols.Scope).
+    Interned, as compile_expression's lone names are."""
     text = source.strip()
     if _lone_name(text):
-        return text
+        return sys.intern(text)
     parsed = parse_quick(text)
-    return None if parsed is None else leading_name_of_tree(parsed[0])
+    name = None if parsed is None else leading_name_of_tree(parsed[0])
+    return sys.intern(name) if name is not None else None
 
 
 def is_constant(source: str) -> bool:

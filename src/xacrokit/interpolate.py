@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import sys
-
 TYPE_CHECKING = False   # typing is not imported at run time: start-up cost
 if TYPE_CHECKING:
     from typing import Any, NoReturn
@@ -97,9 +95,8 @@ def leading_name(text: str) -> tuple[str | None, Token | None, Any]:
     compiled, token = first
     if compiled is None:
         return None, None, plan
+    # interned either way (compile_expression, expressions.leading_name)
     name = compiled.name if compiled.name is not None else expression_leading_name(token.value)
-    if name is not None:
-        name = sys.intern(name)
     return name, (token if name is not None else None), plan
 
 

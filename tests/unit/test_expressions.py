@@ -541,3 +541,12 @@ def test_compiles_take_turns_and_leave_the_warning_filters_as_they_were(monkeypa
     assert compile_checked("y is 1000", "y is 1000").warnings
     assert held == [True, True]   # the parse and the compile
     assert warnings.filters == before
+
+
+def test_a_leading_name_is_interned() -> None:
+    """A chain of lazy properties looks its leading names up in big scopes: by identity."""
+    import sys
+    from xacrokit.expressions import leading_name
+    name = "".join(["arm", "_len"])   # built at run time: a fresh string
+    assert leading_name(f"{name} + 1") is sys.intern(name)
+    assert leading_name(f" {name} ") is sys.intern(name)
